@@ -20,6 +20,16 @@ def ideal_lofi():
     return f16, tp, fs.linearize(f16, tp)
 
 
+@pytest.fixture(scope="module")
+def relaxed_lofi():
+    """The relaxed-stability airframe with its real actuators and the all-axes LQI design: the
+    composition the snapshot test and the README fly too (each distinct composition costs a
+    numba compile; the half-limit and anti-windup checks below reuse this one)."""
+    f16 = fs.F16(xcg=0.35)
+    tp = fs.trim(f16, vt=500.0, alt=10000.0)
+    return f16, tp, fs.linearize(f16, tp)
+
+
 def _match(ev, ref) -> float:
     """Largest relative distance from each reference eigenvalue to the nearest of ``ev``."""
     return max(min(abs(e - r) / max(abs(r), 1e-9) for e in ev) for r in ref)
@@ -94,9 +104,11 @@ def test_lqi_returns_the_relaxed_stability_airframe_to_trim():
     assert not bare.completed or np.max(np.abs(bare["alpha_deg"] - tp.alpha_deg)) > 5.0
 
 
-def test_half_limits_keep_commands_in_half_the_travel(ideal_lofi):
-    f16, tp, lin = ideal_lofi
-    ctl = fs.control.lqr(lin, limits="half", aircraft=f16)
+def test_half_limits_keep_commands_in_half_the_travel(relaxed_lofi):
+    f16, tp, lin = relaxed_lofi
+    assert fs.control.lqr(lin, limits="half", aircraft=f16).surface_limits["elevator_deg"] == (-12.5, 12.5)
+    # flown with the LQI law: the limits are the same code for both laws, and so is the composition
+    ctl = fs.control.lqi(lin, limits="half", aircraft=f16)
     assert ctl.surface_limits["elevator_deg"] == (-12.5, 12.5)
     x = tp.x.copy()
     x[7] = 0.5  # a large pitch-rate upset: the law asks for a full deflection
@@ -165,26 +177,28 @@ def test_bryson_defaults_are_documented(ideal_lofi):
     assert set(ctl.driven) == {"throttle", "elevator_deg"}
 
 
-def test_half_limits_also_bound_an_injected_open_loop_input(ideal_lofi):
-    f16, tp, lin = ideal_lofi
+def test_half_limits_also_bound_an_injected_open_loop_input(relaxed_lofi):
+    f16, tp, lin = relaxed_lofi
     ctl = fs.control.lqi(lin, limits="half", aircraft=f16)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", fs.SimulationWarning)
         th = fs.simulate(f16, tp, t_final=1.5, controller=ctl, open_loop={"elevator_deg": (0.0, 1.3)},
                          inputs={"elevator_deg": fs.inputs.pulse(-20.0, start=1.0, width=0.3)})
     assert np.min(th["elevator_cmd_deg"]) == pytest.approx(-12.5)
-    assert np.min(th["elevator_deg"]) >= -12.5 - 1e-9
+    assert np.min(th["elevator_deg"]) >= -12.5 - 1e-9  # the surface (an actuator lag) follows inside it
+    assert np.min(th["elevator_deg"]) < -10.0
     assert th.units["ctl_elevator_deg"] == "deg"
 
 
 def test_integrators_hold_while_a_command_saturates():
     # a speed error the throttle cannot close (a climb at full throttle is beyond reach): with
-    # anti-windup the speed integrator stops growing while the throttle is at its stop
+    # anti-windup the speed integrator stops growing while the throttle is at its stop.  All
+    # axes: the law with anti-windup is then the composition other tests compile already
     f16 = fs.F16(xcg=0.30)
     tp = fs.trim(f16, vt=500.0, alt=10000.0)
     lin = fs.linearize(f16, tp)
-    held = fs.control.lqi(lin, axes="longitudinal", reference={"vt": 600.0})
-    free = fs.control.lqi(lin, axes="longitudinal", reference={"vt": 600.0}, anti_windup=False)
+    held = fs.control.lqi(lin, reference={"vt": 600.0})
+    free = fs.control.lqi(lin, reference={"vt": 600.0}, anti_windup=False)
     a = fs.simulate(f16, tp, t_final=2.0, controller=held)
     b = fs.simulate(f16, tp, t_final=2.0, controller=free)
     assert a.completed and b.completed

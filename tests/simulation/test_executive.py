@@ -80,3 +80,13 @@ def test_composition_errors_name_the_signal():
         _controller(-1)
     with pytest.raises(InputError, match="rate_hz=240 is faster than the plant step"):
         _fly(System([_plant(), _controller(240.0)]), 1 / 120, 10)
+
+
+def test_compositions_that_differ_in_values_share_their_compiled_code():
+    # gains, rates and the hold mode are values in P, not code: one generated module (one numba
+    # compile, 5-15 s cold for an aircraft) serves them all
+    held = System([_plant(), _controller(64.0)])
+    ramped = System([_plant(), _controller(40.0, hold="interpolate", gain=2.0)])
+    assert held.source() == ramped.source() and held.structure() == ramped.structure()
+    assert not np.array_equal(held.P, ramped.P)
+    assert held.P[held.hold_offset] == 0.0 and ramped.P[ramped.hold_offset] == 1.0

@@ -34,43 +34,11 @@ STATUS_NONFINITE = 1
 STATUS_PYTHON_NONFINITE = 2
 _FIRST_LIMIT_STATUS = 3
 
-# The compiled loop, written into every generated module beside its ``evaluate`` and
-# ``discrete_update`` (numba compiles it against those; see fightersim.simulation.system).
+# The compiled loop, written into every generated module after its ``step_eval`` (numba
+# compiles it against that one function: see fightersim.simulation.system).  The frame
+# bookkeeping it calls does not depend on the composition and is compiled once (.frames).
 LOOP_TEMPLATE = '''
-HAS_INTERP = {has_interp}
-
-
-@njit(inline="always")
-def _set_eff(t, held, prev, eff, held_comp, period, t_last, interp):
-    for j in range(held.shape[0]):
-        c = held_comp[j]
-        if c < 0:
-            continue  # a Python component's slot: written by the executive, held
-        if HAS_INTERP and interp[c]:
-            f = (t - t_last[c]) / period[c]
-            f = min(max(f, 0.0), 1.0)
-            eff[j] = prev[j] + f * (held[j] - prev[j])
-        else:
-            eff[j] = held[j]
-
-
-@njit
-def _due(t, eps, k_count, period, due):
-    any_due = False
-    for c in range(period.shape[0]):
-        d = k_count[c] * period[c] <= t + eps
-        due[c] = d
-        any_due = any_due or d
-    return any_due
-
-
-@njit(inline="always")
-def _count(due, k_count, period, t_last):
-    # each frame is counted by its sample number: sample times k / rate never drift
-    for c in range(period.shape[0]):
-        if due[c]:
-            t_last[c] = k_count[c] * period[c]
-            k_count[c] += 1
+from fightersim.simulation.frames import set_effective as _set_eff, due_frames as _due, count_frames as _count
 
 
 @njit
@@ -87,7 +55,8 @@ def run(x, xd, held, prev, eff, ext, P, dt, i0, i1, final, k_count, period, inte
     scratch = np.empty(rec.shape[1])
     eps = 1e-9 * dt
     # flags as np.bool_, not literals: one compiled step_eval serves every call (numba would
-    # compile one per combination of literal arguments)
+    # compile one per combination of literal arguments).  The RK4 stages call it too, without
+    # frames: one composition function in the loop, so its kernels are compiled into it once
     yes, no = np.bool_(True), np.bool_(False)
     for i in range(i0, i1 + 1):
         t = i * dt
@@ -128,14 +97,14 @@ def run(x, xd, held, prev, eff, ext, P, dt, i0, i1, final, k_count, period, inte
             for m in range(n):
                 xt[m] = x[m] + 0.5 * h * k1[m]
             _set_eff(tc + 0.5 * h, held, prev, eff, held_comp, period, t_last, interp)
-            evaluate(tc + 0.5 * h, xt, eff, ext_i, P, k2, scratch, False)
+            step_eval(tc + 0.5 * h, xt, xd, held, prev, eff, ext_i, P, due, no, k2, scratch, no)
             for m in range(n):
                 xt[m] = x[m] + 0.5 * h * k2[m]
-            evaluate(tc + 0.5 * h, xt, eff, ext_i, P, k3, scratch, False)
+            step_eval(tc + 0.5 * h, xt, xd, held, prev, eff, ext_i, P, due, no, k3, scratch, no)
             for m in range(n):
                 xt[m] = x[m] + h * k3[m]
             _set_eff(tc + h, held, prev, eff, held_comp, period, t_last, interp)
-            evaluate(tc + h, xt, eff, ext_i, P, k4, scratch, False)
+            step_eval(tc + h, xt, xd, held, prev, eff, ext_i, P, due, no, k4, scratch, no)
             for m in range(n):
                 x[m] += h / 6.0 * (k1[m] + 2.0 * (k2[m] + k3[m]) + k4[m])
             for g in range(norm_start.shape[0]):

@@ -10,7 +10,13 @@ inputs are known at the start of an evaluation), and writes the compiled functio
 * ``discrete_update(...)``: the frames of the discrete components that are due, each one
   seeing the frame's measured signals and the new outputs of the discrete components
   before it in data-flow order (a pilot before the flight control system it drives);
-* ``run(...)``: the fixed-step RK4 executive over these two (see :mod:`.executive`).
+* ``step_eval(...)``: the frames due at a time and the evaluation after them;
+* ``run(...)``: the fixed-step RK4 executive (see :mod:`.executive`).
+
+``evaluate`` and ``discrete_update`` are entry points from Python (analysis, Python
+components) and are inlined into ``step_eval``, the one composition function ``run`` calls:
+numba compiles every called function with all its callees' code, so a composition's kernels
+are compiled into two functions (``step_eval``, ``run``) rather than into each entry point.
 
 The layout, the one source of names, slots and units, is the bus ``signals``: the
 continuous states, then the held discrete outputs, the external inputs (``ext:NAME``),
@@ -125,6 +131,11 @@ class System:
             off += c.params.size
         self.constant_offset = off
         blocks.append(np.array([v for v, _ in self.constants.values()], dtype=np.float64))
+        # each compiled discrete component's hold (1: its outputs ramp over a frame) is a value,
+        # not code: held and interpolated outputs share one compiled composition
+        self.hold_offset = off + len(self.constants)
+        blocks.append(np.array([float(c.hold == "interpolate") for c in self.discrete if c.python is None],
+                               dtype=np.float64))
         self.P = np.ascontiguousarray(np.concatenate(blocks) if blocks else np.zeros(0))
         self.x0 = np.array([dict(c.initial).get(s, 0.0) for c in continuous for s in c.state_names],
                            dtype=np.float64)
@@ -184,7 +195,7 @@ class System:
     def structure(self) -> tuple:
         """What the generated code depends on (not the parameter values): a cache key."""
         comps = tuple((c.name, c.kernel, c.source, c.inputs, c.output_names, c.state_names,
-                       len(c.discrete_states), c.rate_hz is None, c.python is None, c.hold, c.params.size, c.feedthrough)
+                       len(c.discrete_states), c.rate_hz is None, c.python is None, c.params.size, c.feedthrough)
                       for c in self.continuous + self.discrete)
         return comps, tuple(self.state_names), self.external_names, tuple(self.constants)
 
@@ -232,14 +243,14 @@ class System:
             return f"{indent}{lhs} = {alias[c.name]}({', '.join(args)})"
 
         # evaluate
-        body = ["@njit", "def evaluate(t, x, held, ext, P, xdot, sig, want_sig):"]
+        body = ['@njit(inline="always")', "def evaluate(t, x, held, ext, P, xdot, sig, want_sig):"]
         unpack(body, "    ")
         for c in self.continuous:
             body.append(call(c, "    "))
         body += self._results_code(v)
         lines += body + [""]
         # discrete update: the continuous signals the due components read, then each frame
-        body = ["@njit", "def discrete_update(t, x, xd, held, prev, eff, ext, P, due):"]
+        body = ['@njit(inline="always")', "def discrete_update(t, x, xd, held, prev, eff, ext, P, due):"]
         unpack(body, "    ", held_arr="eff")
         needed = set()
         for c in self.compiled_discrete:
@@ -256,8 +267,7 @@ class System:
         body.append("    return")
         lines += body + [""]
         lines += self._step_eval_code(v, alias, unpack, call)
-        lines.append(LOOP_TEMPLATE.format(has_interp="True" if any(
-            c.hold == "interpolate" for c in self.compiled_discrete) else "False"))
+        lines.append(LOOP_TEMPLATE)
         return "\n".join(lines) + "\n"
 
     def _frames_code(self, v, alias, indent) -> list:
@@ -278,8 +288,9 @@ class System:
                     body.append(f"{indent}    prev[{j}] = eff[{j}]")
                     body.append(f"{indent}    held[{j}] = o{j}")
                     body.append(f"{indent}    {v[c.output_names[m]]} = o{j}")
-                    if c.hold == "hold":  # held at once; an interpolated output starts its ramp at prev
-                        body.append(f"{indent}    eff[{j}] = o{j}")
+                    # held at once; an interpolated output starts its ramp at prev
+                    body.append(f"{indent}    if P[{self.hold_offset + k}] == 0.0:")
+                    body.append(f"{indent}        eff[{j}] = o{j}")
             xd_off += n_d
             held_off += n_o
         return body or [f"{indent}pass"]
@@ -304,6 +315,8 @@ class System:
                     dependent.update(c.output_names)
         reads = {i for c in self.compiled_discrete for i in c.inputs}
         head = ["@njit", "def step_eval(t, x, xd, held, prev, eff, ext, P, due, do_frames, xdot, sig, want_sig):"]
+        if not self.compiled_discrete:  # no frames: the evaluation itself (inlined, not a second copy)
+            return head + ["    evaluate(t, x, eff, ext, P, xdot, sig, want_sig)", ""]
         if reads & (dependent - held):
             return head + ["    if do_frames:", "        discrete_update(t, x, xd, held, prev, eff, ext, P, due)",
                            "    evaluate(t, x, eff, ext, P, xdot, sig, want_sig)", ""]
@@ -320,9 +333,9 @@ class System:
                 body.append(call(c, "    "))
         body.append("    if do_frames:")
         body += self._frames_code(v, alias, "        ")
-        for j, (s, owner) in enumerate(zip(self.held_names, self.held_owner)):
-            if self.discrete[owner].hold == "interpolate":  # the continuous part sees the ramp's start
-                body.append(f"        {v[s]} = eff[{j}]")
+        # the continuous part sees the effective outputs: an interpolated one's ramp start (a
+        # held one's eff is its new output already)
+        body += [f"        {v[s]} = eff[{j}]" for j, s in enumerate(self.held_names)]
         redo = [c for c in self.continuous if c.name in first and c in after]
         if redo:  # their rates follow what the frames changed
             body.append("    if do_frames:")
