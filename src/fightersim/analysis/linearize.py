@@ -392,7 +392,7 @@ def _warn_if_suspect(state_names, x0: np.ndarray, xdot0: np.ndarray, converged: 
 
 def linearize(aircraft, trim_point, *, engine: str = "power", actuators: bool = False, lef: str = "frozen",
               rtol: float = 1e-9, max_halvings: int = 8, controller=None, sensors=None,
-              range_policy: str = "stop") -> LinearModel:
+              range_policy: str = "stop", aero=None) -> LinearModel:
     """Linearize the aircraft about a trim point by converged central differences.
 
     Parameters
@@ -426,6 +426,9 @@ def linearize(aircraft, trim_point, *, engine: str = "power", actuators: bool = 
         An operating point outside the aircraft's validity range (``aircraft.validity_range``:
         Mach, altitude, alpha, beta, throttle, surfaces) raises an OutOfRangeError
         (``"stop"``, default) or is linearized anyway, listed in ``info["extrapolated"]``.
+    aero : AeroProvider, optional
+        Aerodynamics in place of the aircraft's tables (``aircraft.with_aero``): a
+        reduced-order model enters with its modes at rest at each condition.
 
     Returns
     -------
@@ -466,6 +469,8 @@ def linearize(aircraft, trim_point, *, engine: str = "power", actuators: bool = 
     x = np.ascontiguousarray(x, dtype=np.float64)
     u = np.ascontiguousarray(u, dtype=np.float64)
     range_policy = check_range_policy(range_policy)
+    if aero is not None:
+        aircraft = aircraft.with_aero(aero)
     rng = getattr(aircraft, "validity_range", None)
     extrapolated = () if rng is None else rng.check(
         aircraft.range_values(x, u), range_policy, where=f"the operating point vt={x[0]:g} ft/s, alt={x[11]:g} ft")

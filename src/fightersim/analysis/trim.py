@@ -453,7 +453,7 @@ def trim(aircraft, vt: float, alt: float, gamma: float = 0.0, turn_rate: float =
          pull_up_rate: float = 0.0, roll_rate: float = 0.0, beta: float = 0.0, *,
          psi: float = 0.0, lef: str | float = "scheduled", tol: float = 1e-12,
          initial: "TrimPoint | None" = None, thorough: bool = True, limits: str = "aircraft",
-         range_policy: str = "stop") -> TrimPoint:
+         range_policy: str = "stop", aero=None) -> TrimPoint:
     """Trim the aircraft in steady flight.
 
     Parameters
@@ -504,6 +504,9 @@ def trim(aircraft, vt: float, alt: float, gamma: float = 0.0, turn_rate: float =
         Mach, altitude, alpha, beta, throttle, surfaces) raises an OutOfRangeError
         (``"stop"``, default) or goes on, listed in ``TrimPoint.extrapolated``
         (``"extrapolate"``).  What ``limits="textbook"`` relaxes is not stopped.
+    aero : AeroProvider, optional
+        Aerodynamics in place of the aircraft's tables (``aircraft.with_aero``): trim on a
+        reduced-order model (its modes at rest) or any provider.
 
     Returns
     -------
@@ -546,6 +549,8 @@ def trim(aircraft, vt: float, alt: float, gamma: float = 0.0, turn_rate: float =
     if turn_rate != 0.0 and (pull_up_rate != 0.0 or roll_rate != 0.0):
         raise InputError("turn_rate cannot be combined with pull_up_rate or roll_rate; accepted: one of them nonzero")
     range_policy = check_range_policy(range_policy)
+    if aero is not None:
+        aircraft = aircraft.with_aero(aero)
     if limits not in TRIM_LIMITS:
         raise InputError(f"limits={limits!r} is not known; accepted: {', '.join(TRIM_LIMITS)}")
     relaxed = _TEXTBOOK_RELAXED.get(aircraft.aero, ("throttle",)) if limits == "textbook" else ()

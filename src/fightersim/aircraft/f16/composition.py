@@ -110,8 +110,9 @@ def simulation_plant(f16, x, u, aero, lef: str) -> Plant:
         limits=[] if f16.ground_altitude_ft is None else [
             Limit("alt", f16.ground_altitude_ft + GROUND_TOLERANCE_FT, math.inf,
                   f"ground contact (altitude below {f16.ground_altitude_ft:g} ft)")],
-        range_limits=[Limit("alpha", a_lo / _D, a_hi / _D, "angle of attack left the aerodynamic tables' range"),
-                      Limit("beta", -b_hi / _D, b_hi / _D, "sideslip left the aerodynamic tables' range")],
+        range_limits=aero.range_limits() if hasattr(aero, "range_limits") else [
+            Limit("alpha", a_lo / _D, a_hi / _D, "angle of attack left the aerodynamic tables' range"),
+            Limit("beta", -b_hi / _D, b_hi / _D, "sideslip left the aerodynamic tables' range")],
         constants=constants, description=repr(f16))
 
 

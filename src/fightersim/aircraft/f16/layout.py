@@ -7,7 +7,7 @@ recorded channels and the linear models' names all follow from these tuples.
 from __future__ import annotations
 
 __all__ = ["STATE_NAMES", "STATE_UNITS", "CONTROL_NAMES", "CONTROL_UNITS", "CHANNELS", "DEGREE_CHANNELS",
-           "UNWRAPPED", "SURFACES", "OUTPUT_CHANNELS", "recorded_channels"]
+           "UNWRAPPED", "SURFACES", "OUTPUT_CHANNELS", "AERO_CHANNELS", "recorded_channels"]
 
 #: the textbook state vector x (13)
 STATE_NAMES = ("vt", "alpha", "beta", "phi", "theta", "psi", "p", "q", "r", "north", "east", "alt", "power")
@@ -30,6 +30,11 @@ DEGREE_CHANNELS = (("alpha_deg", "alpha"), ("beta_deg", "beta"), ("phi_deg", "ph
 #: recorded after the degree channels
 OUTPUT_CHANNELS = (("nx", "g"), ("ny", "g"), ("nz", "g"), ("mach", "-"), ("qbar", "lbf/ft^2"), ("ps", "lbf/ft^2"),
                    ("gamma_deg", "deg"), ("thrust_lbf", "lbf"), ("alt_rate", "ft/s"))
+#: the aerodynamic model's coefficients (body axes about the cg, as the 6-DOF flew them):
+#: (channel, signal), recorded last; named apart from the coefficients fightersim.sysid
+#: recovers from the accelerations (``Cm``), which a flight test measures
+AERO_CHANNELS = (("Cx_aero", "cx"), ("Cy_aero", "cy"), ("Cz_aero", "cz"), ("Cl_aero", "cl"), ("Cm_aero", "cm"),
+                 ("Cn_aero", "cn"))
 #: angles unwrapped after a run (continuous through full rolls and turns)
 UNWRAPPED = ("phi", "psi")
 
@@ -40,4 +45,5 @@ def recorded_channels() -> tuple:
     """The TimeHistory channels in order: ``(name, unit, signal, scale)``, value = signal x scale."""
     return (tuple((n, u, n, 1.0) for n, u in CHANNELS)
             + tuple((n, "deg/s" if n.endswith("_s") else "deg", s, _DEG) for n, s in DEGREE_CHANNELS)
-            + tuple((n, u, n, 1.0) for n, u in OUTPUT_CHANNELS))
+            + tuple((n, u, n, 1.0) for n, u in OUTPUT_CHANNELS)
+            + tuple((n, "-", s, 1.0) for n, s in AERO_CHANNELS))

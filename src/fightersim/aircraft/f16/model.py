@@ -175,10 +175,40 @@ class F16:
 
     # -- the components ------------------------------------------------------------
     def aero_provider(self):
-        """The aircraft's table aerodynamics as a provider (``fightersim.aero`` protocol)."""
+        """The aircraft's table aerodynamics as a provider (``fightersim.aero`` protocol), or
+        the provider of :meth:`with_aero`."""
+        if self.__dict__.get("_aero_override") is not None:
+            return self._aero_override
         if self.aero == "hifi":
             return HifiAero(self.hifi_tables, self.xcg, self.variant)
         return LofiAero(self.xcg, self.span, self.chord)
+
+    def with_aero(self, provider) -> "F16":
+        """A copy of this aircraft with ``provider`` in place of its tables, for trim and linearization.
+
+        A provider with a steady form (a reduced-order model with modal states:
+        ``provider.steady_form()``) enters in it, its states at rest at each condition;
+        mass, inertia, engine and actuators stay this aircraft's, and so does everything
+        but the aerodynamics' range (the provider's replaces the tables').
+
+        Parameters
+        ----------
+        provider : AeroProvider
+            The aerodynamics (``fightersim.aero`` protocol).
+
+        Returns
+        -------
+        F16
+        """
+        import copy
+
+        if not hasattr(provider, "component"):
+            raise InputError(f"aero={provider!r} is not an aerodynamics provider (it has no component())")
+        new = copy.copy(self)
+        object.__setattr__(new, "_analysis", {})
+        new.actuators = self.actuators.copy()
+        new._aero_override = provider.steady_form() if hasattr(provider, "steady_form") else provider
+        return new
 
     def simulation_plant(self, x, u, aero=None, lef: str | None = None):
         """The components a simulation flies from ``x`` (13) and ``u`` (see ``composition``).
@@ -397,7 +427,8 @@ class F16:
         """The range over which the aerodynamic, engine and atmosphere data hold (``ValidityRange``)."""
         from .validity import f16_validity_range
 
-        return f16_validity_range(self.aero, self.atmosphere)
+        rng = f16_validity_range(self.aero, self.atmosphere)
+        return rng if self.__dict__.get("_aero_override") is None else rng.without("aero")
 
     def range_values(self, x, u=None) -> dict:
         """The variables :attr:`validity_range` bounds, at state ``x`` and controls ``u``.
