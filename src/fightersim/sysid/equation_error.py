@@ -14,9 +14,10 @@ import numpy as np
 
 from ..errors import InputError
 from .coefficients import AircraftConstants, measured_coefficient
+from .differentiation import smooth_record
 from .least_squares import LeastSquaresFit, ordinary_least_squares
-from .records import time_base
-from .regressors import regressor_matrix
+from .records import channel_names, time_base
+from .regressors import regressor_matrix, source_channels
 from .stepwise import StepwiseResult, stepwise_regression
 
 __all__ = ["equation_error", "stepwise_equation_error", "measured_output"]
@@ -72,8 +73,20 @@ def measured_output(record, aircraft, output: str, thrust: str | None = "thrust_
     return np.concatenate(parts)
 
 
+def _smoothed(rec, smoothing, regressors):
+    """The record with the channels the regressors read smoothed (``smoothing``: smooth_record options)."""
+    if smoothing is None:
+        return rec
+    opts = dict(smoothing)
+    names = opts.pop("channels", None)
+    if names is None:
+        names = sorted({c for c in source_channels(regressors) if c in channel_names(rec)})
+    return smooth_record(rec, names, **opts)
+
+
 def equation_error(record, aircraft, output: str, regressors, thrust: str | None = "thrust_lbf",
-                   differentiation: dict | None = None, t_range=None, max_lag="auto") -> LeastSquaresFit:
+                   differentiation: dict | None = None, t_range=None, max_lag="auto",
+                   regressor_smoothing: dict | None = None) -> LeastSquaresFit:
     """Equation-error least-squares estimate of a coefficient's linear model.
 
     Parameters
@@ -99,6 +112,12 @@ def equation_error(record, aircraft, output: str, regressors, thrust: str | None
     max_lag : int, "auto" or None
         Lags of the coloured-residual correction (see
         :func:`~fightersim.sysid.least_squares.colored_residual_covariance`).
+    regressor_smoothing : dict, optional
+        Smooth the channels the regressors read before building them, with these keyword
+        arguments of :func:`~fightersim.sysid.differentiation.smooth_record` (``{}``: the
+        Wiener smoother; ``channels=`` to name them).  Noise on a regressor biases least
+        squares towards zero (errors in the variables); the output keeps its noise, which
+        least squares tolerates.  :meth:`~LeastSquaresFit.predict` smooths alike.
 
     Returns
     -------
@@ -119,7 +138,8 @@ def equation_error(record, aircraft, output: str, regressors, thrust: str | None
     def build(rec, window=None):
         mats = []
         for r in _records(rec):
-            x, _ = regressor_matrix(r, regressors, k, bias=True, where=where)
+            x, _ = regressor_matrix(_smoothed(r, regressor_smoothing, regressors), regressors, k, bias=True,
+                                    where=where)
             mats.append(x if window is None else x[_window(r, window, where)])
         return np.vstack(mats)
 
@@ -127,13 +147,13 @@ def equation_error(record, aircraft, output: str, regressors, thrust: str | None
     _, names = regressor_matrix(_records(record)[0], regressors, k, bias=True, where=where)
     fit = ordinary_least_squares(x, z, names, output=output, max_lag=max_lag)
     fit.meta.update({"regressors": regressors, "aircraft": k, "thrust": thrust, "t_range": t_range,
-                     "builder": build})
+                     "builder": build, "regressor_smoothing": regressor_smoothing})
     return fit
 
 
 def stepwise_equation_error(record, aircraft, output: str, candidates, f_in: float = 4.0, f_out: float = 4.0,
              criterion: str = "F", thrust: str | None = "thrust_lbf", differentiation: dict | None = None,
-             t_range=None) -> StepwiseResult:
+             t_range=None, regressor_smoothing: dict | None = None) -> StepwiseResult:
     """Stepwise regression of a measured coefficient on candidate regressors of a record.
 
     Parameters
@@ -158,6 +178,8 @@ def stepwise_equation_error(record, aircraft, output: str, candidates, f_in: flo
         Keyword arguments of the rate differentiation.
     t_range : (float, float), optional
         Fit only the samples in this time window (s).
+    regressor_smoothing : dict, optional
+        Smoothing of the regressors' channels (see :func:`equation_error`).
 
     Returns
     -------
@@ -169,10 +191,12 @@ def stepwise_equation_error(record, aircraft, output: str, candidates, f_in: flo
     z = measured_output(record, k, output, thrust, differentiation, t_range)
     mats = []
     for rec in _records(record):
-        x, names = regressor_matrix(rec, candidates, k, bias=False, where=where)
+        x, names = regressor_matrix(_smoothed(rec, regressor_smoothing, candidates), candidates, k, bias=False,
+                                    where=where)
         mats.append(x[_window(rec, t_range, where)])
     result = stepwise_regression(np.vstack(mats), z, names, output=output, f_in=f_in, f_out=f_out,
                                  criterion=criterion)
-    refit = equation_error(record, k, output, result.selected, thrust, differentiation, t_range)
+    refit = equation_error(record, k, output, result.selected, thrust, differentiation, t_range,
+                           regressor_smoothing=regressor_smoothing)
     result.fit = refit
     return result

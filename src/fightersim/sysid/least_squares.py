@@ -24,7 +24,8 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["LeastSquaresFit", "ordinary_least_squares", "colored_residual_covariance", "collinear_columns"]
+__all__ = ["LeastSquaresFit", "ordinary_least_squares", "colored_residual_covariance", "collinear_columns",
+           "lagged_residual_product"]
 
 
 @dataclass
@@ -219,6 +220,31 @@ def colored_residual_covariance(x: np.ndarray, residuals: np.ndarray, max_lag="a
     -------
     ndarray (n_p, n_p)
     """
+    x = np.asarray(x, dtype=float)
+    xtx_inv = np.linalg.inv(x.T @ x)
+    return xtx_inv @ lagged_residual_product(x, residuals, max_lag) @ xtx_inv
+
+
+def lagged_residual_product(x, residuals, max_lag="auto") -> np.ndarray:
+    """``sum_i sum_j x(i) w(i-j) R(i-j) x(j)'``, the middle of the coloured-residual covariance.
+
+    ``R(k) = (1/N) sum_i r(i) r(i+k)`` is the residuals' biased autocorrelation and ``w`` the
+    Bartlett lag window of :func:`colored_residual_covariance`; output error uses it with the
+    output sensitivities in place of the regressors.
+
+    Parameters
+    ----------
+    x : ndarray (N, n_p)
+        Regressors (or sensitivities).
+    residuals : ndarray (N,)
+        Residuals.
+    max_lag : int, "auto" or None
+        Largest lag kept (``"auto"``: N/10), None every lag unweighted.
+
+    Returns
+    -------
+    ndarray (n_p, n_p)
+    """
     from scipy.signal import fftconvolve
 
     x = np.asarray(x, dtype=float)
@@ -237,10 +263,8 @@ def colored_residual_covariance(x: np.ndarray, residuals: np.ndarray, max_lag="a
         acf = acf * np.clip(1.0 - np.arange(n) / (int(max_lag) + 1.0), 0.0, None)
     kernel = np.concatenate([acf[:0:-1], acf])  # R(-(N-1)..N-1)
     rx = fftconvolve(kernel[:, None], x, axes=0)[n - 1:2 * n - 1]  # (R X)(i) = sum_j R(i-j) x(j)
-    xtx_inv = np.linalg.inv(x.T @ x)
     middle = x.T @ rx
-    middle = 0.5 * (middle + middle.T)
-    return xtx_inv @ middle @ xtx_inv
+    return 0.5 * (middle + middle.T)
 
 
 def ordinary_least_squares(x, z, names, output: str = "z", max_lag="auto",

@@ -14,7 +14,16 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["channel_names", "channel", "time_base", "sample_interval"]
+__all__ = ["channel_names", "channel", "time_base", "sample_interval", "DERIVED_CHANNELS"]
+
+_DEG = np.pi / 180.0
+#: channels that are another channel in other units: name -> (primary, factor); a tool that
+#: changes the primary (noise, smoothing) recomputes these so both spellings stay one signal
+DERIVED_CHANNELS = {
+    "alpha_deg": ("alpha", 1.0 / _DEG), "beta_deg": ("beta", 1.0 / _DEG), "phi_deg": ("phi", 1.0 / _DEG),
+    "theta_deg": ("theta", 1.0 / _DEG), "psi_deg": ("psi", 1.0 / _DEG), "p_deg_s": ("p", 1.0 / _DEG),
+    "q_deg_s": ("q", 1.0 / _DEG), "r_deg_s": ("r", 1.0 / _DEG),
+}
 
 
 def channel_names(record) -> list:

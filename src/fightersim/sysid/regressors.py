@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import InputError
 from .records import channel
 
-__all__ = ["regressor_matrix", "regressor_column", "NONDIMENSIONAL_RATES", "BIAS"]
+__all__ = ["regressor_matrix", "regressor_column", "source_channels", "NONDIMENSIONAL_RATES", "BIAS"]
 
 #: name -> (rate channel, reference length attribute of AircraftConstants)
 NONDIMENSIONAL_RATES = {"p_hat": ("p", "span"), "q_hat": ("q", "chord"), "r_hat": ("r", "span")}
@@ -61,6 +61,28 @@ def regressor_column(record, name: str, constants=None, where: str = "regressor"
         vt = channel(record, "vt", where)
         return channel(record, rate, where) * getattr(constants, length) / (2.0 * vt)
     return channel(record, name, where)
+
+
+def source_channels(regressors) -> tuple:
+    """The record channels a list of regressors reads (``q_hat`` reads ``q`` and ``vt``).
+
+    Parameters
+    ----------
+    regressors : sequence of str
+        Regressor names (see :func:`regressor_column`).
+
+    Returns
+    -------
+    tuple of str
+    """
+    out = []
+    for name in ([regressors] if isinstance(regressors, str) else regressors):
+        for factor in str(name).split("*"):
+            m = _POWER.match(factor.strip())
+            base = m.group(1) if m else factor.strip()
+            base = (NONDIMENSIONAL_RATES[base][0], "vt") if base in NONDIMENSIONAL_RATES else (base,)
+            out += [b for b in base if b not in out]
+    return tuple(out)
 
 
 def regressor_matrix(record, regressors, constants=None, bias: bool = True, where: str = "regressor") -> tuple:
