@@ -1,7 +1,8 @@
 """Speed of the vortex-lattice parent (prints one JSON line).
 
 Figures: compile/first-call time; per-step time on the F-16 configuration with about
-500 bound panels and a 30-row wake, prescribed and free wake; an 18 s ramp-and-hold
+500 bound panels and a 30-row wake, prescribed and free wake, with the fuselage (the
+default) and without it (``body=False``, the thin-surface lattice) and the ratio; an 18 s ramp-and-hold
 maneuver of all F-16 variables at dt = 0.01 s with the HDF5 snapshot file written.
 Optionally (``--ptera``) the pterasoftware side by side of bench_parent_ptera.py.
 
@@ -33,6 +34,18 @@ def _per_step(solver, motion, dt, n_warm, n_steps):
     return min(times), float(np.median(times))
 
 
+def _per_step_pair(a, b, motion, dt, n_warm, n_steps, repeats=5):
+    """Per-step times of two solvers measured alternately (a shared machine's load drifts)."""
+    for s in (a, b):
+        s.run(motion, dt=dt, t_final=n_warm * dt)
+    ta, tb = [], []
+    for _ in range(repeats):
+        for s, out in ((a, ta), (b, tb)):
+            res = s.run(motion, dt=dt, t_final=n_steps * dt)
+            out.append(res.wall_time / res.n_steps)
+    return (min(ta), float(np.median(ta))), (min(tb), float(np.median(tb)))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--ptera", action="store_true", help="also run bench_parent_ptera.py (needs a venv)")
@@ -55,8 +68,12 @@ def main() -> None:
 
     # steady-state wake of 30 rows: a 30-step warm-up, then timed steps
     mot = parent.Motion.pitch_oscillation(500.0, 5.0, 3.0, 1.0, 2.0)
-    pres = _per_step(parent.UVLM(mesh, wake_rows=30), mot, 0.01, 30, 60)
-    free = _per_step(parent.UVLM(mesh, wake_rows=30, free_wake=True), mot, 0.01, 30, 30)
+    # with the fuselage (the default) and the thin-surface lattice (body=False), alternately
+    thin = parent.f16_configuration(args.n_panels, body=False)
+    pres, pres_thin = _per_step_pair(parent.UVLM(mesh, wake_rows=30), parent.UVLM(thin, wake_rows=30), mot, 0.01,
+                                     30, 60)
+    free, free_thin = _per_step_pair(parent.UVLM(mesh, wake_rows=30, free_wake=True),
+                                     parent.UVLM(thin, wake_rows=30, free_wake=True), mot, 0.01, 30, 30)
     pres32 = _per_step(parent.UVLM(mesh, wake_rows=30, wake_precision="float32"), mot, 0.01, 30, 60)
     free32 = _per_step(parent.UVLM(mesh, wake_rows=30, free_wake=True, wake_precision="float32"), mot, 0.01, 30, 30)
 
@@ -88,6 +105,12 @@ def main() -> None:
         "first_call_s": round(first_call, 3),
         "prescribed_ms_per_step": round(1e3 * pres[0], 2), "prescribed_ms_per_step_median": round(1e3 * pres[1], 2),
         "free_ms_per_step": round(1e3 * free[0], 2), "free_ms_per_step_median": round(1e3 * free[1], 2),
+        "thin_n_panels": thin.n_panels,
+        "prescribed_no_body_ms_per_step": round(1e3 * pres_thin[0], 2),
+        "prescribed_no_body_ms_per_step_median": round(1e3 * pres_thin[1], 2),
+        "free_no_body_ms_per_step": round(1e3 * free_thin[0], 2),
+        "body_cost_prescribed": round(pres[0] / pres_thin[0] - 1.0, 3),
+        "body_cost_free": round(free[0] / free_thin[0] - 1.0, 3),
         "prescribed_f32_ms_per_step": round(1e3 * pres32[0], 2), "free_f32_ms_per_step": round(1e3 * free32[0], 2),
         "maneuver_18s_steps": int(res.n_steps), "maneuver_18s_wall_s": round(maneuver_wall, 2),
         "maneuver_snapshot_MB": round(h5_mb, 1),

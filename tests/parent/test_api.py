@@ -42,7 +42,8 @@ def test_f16_snapshot_vtu_and_plot(tmp_path):
         assert json.loads(f.attrs["settings"])["mesh"] == "f16"
         np.testing.assert_allclose(f["deflections/stab_left"][-1], -1.0)
     files = res.write_vtu(str(tmp_path / "vtu"), every=5)
-    assert files[-1].endswith(".pvd") and len(files) == 4
+    # the lattice's 3 steps and series.pvd, then the fuselage's (body_step_*.vtu, body_series.pvd)
+    assert files[3].endswith("series.pvd") and files[-1].endswith("body_series.pvd") and len(files) == 8
     import meshio
 
     m = meshio.read(files[0])

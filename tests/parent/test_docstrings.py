@@ -6,19 +6,19 @@ import inspect
 import pytest
 
 import fightersim.parent as parent
-from fightersim.aircraft.f16.parent import calibration, configuration, hifi_reference
+from fightersim.aircraft.f16.parent import body_data, calibration, configuration, hifi_reference
 from fightersim.aircraft.f16.parent import validation as f16_validation
 from fightersim.cli import parent as cli
 from fightersim.signals import ramps_and_holds
-from fightersim.uvlm import controls, flow_solver, frames, geometry, influence, lattice, loads, pressure, \
+from fightersim.uvlm import body, body_terms, controls, drag_buildup, flow_solver, frames, geometry, influence, lattice, loads, pressure, \
     separation, shed_path, snapshots, steady, validation, wake
 
 MODULES = [geometry, separation, snapshots, validation, flow_solver, influence, cli, controls, frames, lattice, loads,
            pressure, shed_path, steady, wake, calibration, configuration, hifi_reference, f16_validation,
-           ramps_and_holds]
+           ramps_and_holds, body, body_terms, drag_buildup, body_data]
 CLASSES = [parent.UVLM, parent.Motion, parent.Mesh, parent.Result, flow_solver.UVLMFlowSolver,
            flow_solver.BodyKinematics, lattice.BoundLattice, wake.Wake, pressure.PressureModel, loads.Loads,
-           shed_path.ShedPath]
+           shed_path.ShedPath, body.Body, body.BodyLoads, body_terms.BodyTerms, drag_buildup.ZeroLiftDrag]
 
 
 def _public_functions():

@@ -26,11 +26,21 @@ def test_lift_slope_within_10_percent(f16):
     assert _slope(s, "CL") == pytest.approx(h.slope(h.cl()), rel=0.10)
 
 
-@pytest.mark.xfail(strict=True, reason="thin surfaces: Cm_alpha -0.050 /rad at 500 panels (statically stable) vs "
-                   "HIFI +0.148 (LEF 0); the fuselage and inlet volume are not modelled (docs/parent.md, 'Pitching moment')")
+@pytest.mark.xfail(strict=True, reason="with the fuselage (slender body, Multhopp, inlet): Cm_alpha +0.118 /rad at 500 "
+                   "panels, M 0 (thin surfaces -0.050) vs HIFI +0.148 (LEF 0): 20 % short, within 0.03 /rad only here "
+                   "(docs/parent.md, 'The fuselage'); the issue-13 targets are in test_body.py")
 def test_pitching_moment_slope_within_10_percent(f16):
     h, s = f16
     assert _slope(s, "Cm") == pytest.approx(h.slope(h.cm_total()), rel=0.10)
+
+
+def test_pitching_moment_slope_with_the_fuselage(f16):
+    # measured on this revision (500 panels, M 0, -5..5 deg): the body moves the neutral point
+    # from 0.364 c to 0.318 c (HIFI 0.311 c): relaxed stability like the tables
+    h, s = f16
+    cma, cla = _slope(s, "Cm"), _slope(s, "CL")
+    assert cma == pytest.approx(0.118, abs=0.005)
+    assert 0.35 - cma / cla == pytest.approx(0.35 - h.slope(h.cm_total()) / h.slope(h.cl()), abs=0.01)
 
 
 def _kutta_joukowski_cm(s, alpha_deg):
@@ -48,7 +58,7 @@ def test_pitching_moment_slope_matches_bound_vortex_forces():
     # the pressure-jump forces against the classic lattice forces on the swept panels of the
     # LEX (76 deg) and forebody (up to 87 deg): 0.27 vs -0.07 /rad before the spanwise
     # term used contravariant velocity components; now equal to 3e-4
-    s = parent.UVLM(parent.f16_configuration(300))
+    s = parent.UVLM(parent.f16_configuration(300, body=False))  # the lattice's own forces
     cma = (s.steady(2.0).coefficients["Cm"] - s.steady(-2.0).coefficients["Cm"]) / np.radians(4.0)
     kj = (_kutta_joukowski_cm(s, 2.0) - _kutta_joukowski_cm(s, -2.0)) / np.radians(4.0)
     assert cma == pytest.approx(kj, abs=0.002)
@@ -58,10 +68,12 @@ def test_forebody_planform():
     g = F16_GEOMETRY
     for n in (150, 300, 500, 900):
         for fb in (True, False):
-            m = parent.f16_configuration(n, forebody=fb)  # the mesh checks run on construction
-            assert abs(m.n_panels - n) <= 0.05 * n
-    m, old = parent.f16_configuration(500), parent.f16_configuration(500, forebody=False)
-    trap = parent.f16_configuration(500, lex=False, forebody=False)
+            for body in (True, False):
+                m = parent.f16_configuration(n, forebody=fb, body=body)  # the mesh checks run on construction
+                assert abs(m.n_panels - n) <= 0.05 * n
+    # the thin-surface planform (with the fuselage the ogive is cut off: test_geometry)
+    m, old = parent.f16_configuration(500, body=False), parent.f16_configuration(500, forebody=False, body=False)
+    trap = parent.f16_configuration(500, lex=False, forebody=False, body=False)
     w = m.surface_slices()["wing"]
     area = {k: v.areas[w].sum() for k, v in (("fb", m), ("old", old), ("trap", trap))}
     # planform ahead of the trapezoid: 60.3 ft^2 with the forebody (ogive 32.6, fuselage strip

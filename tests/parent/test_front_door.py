@@ -136,7 +136,7 @@ def test_memory_error_advice_fits_the_stage(tmp_path, capsys, monkeypatch):
 
 # ------------------------------------------------------------------ keys, errors, help
 @pytest.mark.parametrize("mesh, match", [
-    ("{type: f16, n_panel: 100}", "mesh: n_panel is not known (type f16); accepted: n_panels, lex, forebody, type"),
+    ("{type: f16, n_panel: 100}", "mesh: n_panel is not known (type f16); accepted: n_panels, lex, forebody, body, body_data, type"),
     ("{type: rectangular, n_chords: 2}", ("mesh: n_chords is not known (type rectangular); accepted: span, chord, "
                                           "n_chord, n_span, ref_point, spacing, type")),
     ("{type: blimp}", "mesh.type: 'blimp' is not known; accepted: f16, rectangular, elliptic, swept"),
@@ -153,7 +153,7 @@ def test_errors_are_one_line_file_key_exit_2_through_the_process(tmp_path):
     r = _cli(["parent", "run", "s.yaml"], tmp_path)
     assert r.returncode == 2 and r.stdout == "", r
     assert r.stderr == ("fightersim: error: s.yaml: mesh: n_panel is not known (type f16); accepted: n_panels, lex, "
-                        "forebody, type\n")
+                        "forebody, body, body_data, type\n")
     # the same form as fightersim run's, for a file that is not there
     r = _cli(["parent", "run", "nothere.yaml"], tmp_path)
     assert r.returncode == 2 and r.stderr == ("fightersim: error: nothere.yaml: cannot read the scenario file (No "
@@ -243,7 +243,7 @@ def test_validate_exits_0_on_the_known_gaps_alone(monkeypatch, capsys, extra_fai
     end = table[0].index("measured") + len("measured")
     assert all(row[end - 1] != " " and row[end] == " " for row in table[2:]), "\n".join(table)
     gap = next(row for row in table if "Cm_alpha" in row)
-    assert "FAIL  known gap: thin surfaces, no fuselage volume" in gap
+    assert "FAIL  known gap: slender-body fuselage, about 20 % short" in gap
 
 
 def test_the_known_gap_names_the_check_case_f16_makes():

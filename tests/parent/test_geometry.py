@@ -31,7 +31,8 @@ def test_swept_wing_sweep():
 
 
 def test_f16_configuration_figures():
-    m = f16_configuration(n_panels=500)
+    # the thin-surface planform (the default with the fuselage cuts the forebody ogive off)
+    m = f16_configuration(n_panels=500, body=False)
     assert abs(m.n_panels - 500) <= 25
     assert (m.ref_area, m.ref_span, m.ref_chord) == (300.0, 30.0, 11.32)
     assert set(m.control_surfaces) == {"lef_left", "lef_right", "flaperon_left", "flaperon_right", "stab_left",
@@ -42,9 +43,12 @@ def test_f16_configuration_figures():
     # the wing trapezoid alone is 300 ft^2; the LEX and the forebody add planform ahead of the
     # root: 60.3 ft^2 (forebody ogive 32.6, fuselage strip 16.2, LEX 11.4), 32.7 without forebody
     assert m.areas[sl["wing"]].sum() > 300.0
-    trapezoid = f16_configuration(500, lex=False, forebody=False).areas[sl["wing"]].sum()
+    trapezoid = f16_configuration(500, lex=False, forebody=False, body=False).areas[sl["wing"]].sum()
     assert m.areas[sl["wing"]].sum() == pytest.approx(trapezoid + 60.0, abs=6.0)
-    assert f16_configuration(500, forebody=False).areas[sl["wing"]].sum() == pytest.approx(trapezoid + 32.0, abs=6.0)
+    assert f16_configuration(500, forebody=False, body=False).areas[sl["wing"]].sum() == pytest.approx(
+        trapezoid + 32.0, abs=6.0)
+    # with the fuselage (the default) the ogive is the body's: the strip (16.2) and the LEX (11.4) remain
+    assert f16_configuration(500).areas[sl["wing"]].sum() == pytest.approx(trapezoid + 27.6, abs=1.0)
     # hinge lines coincide with panel edges: flaperon panels all lie aft of 75 % chord
     fl = m.control_surfaces["flaperon_right"]
     assert len(fl.panels) > 0 and np.all(m.collocation[fl.panels, 1] > 3.39)

@@ -60,7 +60,7 @@ _WARN_SHARE = 0.5
 #: checks of ``fightersim parent validate`` that fail for a documented reason: (case, start of
 #: the quantity) -> the reason printed beside the row.  These alone failing exit 0.
 KNOWN_GAPS = {
-    ("f16 vs HIFI", "Cm_alpha"): "known gap: thin surfaces, no fuselage volume (docs/parent.md, Validation)",
+    ("f16 vs HIFI", "Cm_alpha"): "known gap: slender-body fuselage, about 20 % short (docs/parent.md, The fuselage)",
 }
 
 

@@ -21,6 +21,8 @@ __all__ = [
     "segments_induced_velocity",
     "lattice_segments",
     "ring_influence_matrix",
+    "point_core_induced_velocity",
+    "point_core_influence",
 ]
 
 _FOUR_PI_INV = 1.0 / (4.0 * np.pi)
@@ -239,4 +241,119 @@ def ring_influence_matrix(px, py, pz, rings, core):
             out[i, j, 0] = vx
             out[i, j, 1] = vy
             out[i, j, 2] = vz
+    return out
+
+
+@njit(parallel=True, fastmath=False, error_model="numpy")
+def _point_core_kernel(px, py, pz, rc, ax, ay, az, bx, by, bz, g, ux, uy, uz):
+    # blocks of points with the segment loop outside, as in the shared kernel, so that the
+    # loop over a block's points vectorizes (each point has its own core here)
+    n = px.shape[0]
+    m = ax.shape[0]
+    tiny = 1e-24
+    # half blocks: a body has 10-20 points, and two blocks keep both threads of a 2-core machine busy
+    bs = _BLOCK // 2
+    nb = (n + bs - 1) // bs
+    for blk in prange(nb):
+        i0 = blk * bs
+        i1 = min(n, i0 + bs)
+        nn = i1 - i0
+        lx = px[i0:i1].copy()
+        ly = py[i0:i1].copy()
+        lz = pz[i0:i1].copy()
+        c2 = rc[i0:i1] * rc[i0:i1]
+        vx = np.zeros_like(lx)
+        vy = np.zeros_like(lx)
+        vz = np.zeros_like(lx)
+        for k in range(m):
+            gk = g[k]
+            if gk == 0.0:
+                continue
+            x1 = ax[k]
+            y1 = ay[k]
+            z1 = az[k]
+            x0 = bx[k] - x1
+            y0 = by[k] - y1
+            z0 = bz[k] - z1
+            seg2 = x0 * x0 + y0 * y0 + z0 * z0
+            for i in range(nn):
+                f, cx, cy, cz = _segment_terms(lx[i] - x1, ly[i] - y1, lz[i] - z1, x0, y0, z0,
+                                               c2[i] * seg2 + tiny, tiny)
+                f *= gk
+                vx[i] += f * cx
+                vy[i] += f * cy
+                vz[i] += f * cz
+        for i in range(nn):
+            ux[i0 + i] += vx[i]
+            uy[i0 + i] += vy[i]
+            uz[i0 + i] += vz[i]
+
+
+def point_core_induced_velocity(px, py, pz, rc, ax, ay, az, bx, by, bz, g, ux, uy, uz):
+    """Add the velocity of straight vortex segments at points, each point with its own core.
+
+    The kernel is regularized as ``h^2 + rc_i^2`` (``h`` the distance of point ``i`` to a
+    segment's line): the velocity a point sees is smoothed over a radius ``rc_i`` around it,
+    e.g. the local radius of a body whose mean crossflow is wanted rather than the field on
+    its axis.
+
+    Parameters
+    ----------
+    px, py, pz : ndarray (n,)
+        Field points.
+    rc : ndarray (n,)
+        Core radius of each point [length].
+    ax, ay, az, bx, by, bz : ndarray (m,)
+        Segment start and end points; the circulation runs from a to b.
+    g : ndarray (m,)
+        Segment circulations [length^2/time].
+    ux, uy, uz : ndarray (n,)
+        Velocities (float64), incremented in place [length/time].
+    """
+    _point_core_kernel(px, py, pz, rc, ax, ay, az, bx, by, bz, g * _FOUR_PI_INV, ux, uy, uz)
+
+
+@njit(parallel=True, fastmath=False, error_model="numpy")
+def _point_core_influence(px, py, pz, rc, ax, ay, az, bx, by, bz, out):
+    n = px.shape[0]
+    m = ax.shape[0]
+    tiny = 1e-24
+    for i in prange(n):
+        c2 = rc[i] * rc[i]
+        for k in range(m):
+            x1 = ax[k]
+            y1 = ay[k]
+            z1 = az[k]
+            x0 = bx[k] - x1
+            y0 = by[k] - y1
+            z0 = bz[k] - z1
+            l2c = c2 * (x0 * x0 + y0 * y0 + z0 * z0) + tiny
+            f, cx, cy, cz = _segment_terms(px[i] - x1, py[i] - y1, pz[i] - z1, x0, y0, z0, l2c, tiny)
+            f *= _FOUR_PI_INV
+            out[i, 0, k] = f * cx
+            out[i, 1, k] = f * cy
+            out[i, 2, k] = f * cz
+
+
+def point_core_influence(px, py, pz, rc, ax, ay, az, bx, by, bz):
+    """Velocity per unit circulation of every segment at every point, each point with its own core.
+
+    The matrix form of :func:`point_core_induced_velocity` for segments that do not move
+    (a bound lattice): ``(out.reshape(3 n, m) @ g).reshape(n, 3)`` is the velocity.
+
+    Parameters
+    ----------
+    px, py, pz : ndarray (n,)
+        Field points.
+    rc : ndarray (n,)
+        Core radius of each point [length].
+    ax, ay, az, bx, by, bz : ndarray (m,)
+        Segment start and end points.
+
+    Returns
+    -------
+    ndarray (n, 3, m)
+    """
+    out = np.empty((px.shape[0], 3, ax.shape[0]))
+    _point_core_influence(px, py, pz, rc, ax, ay, az, bx, by, bz, out)
     return out

@@ -278,6 +278,21 @@ class BoundLattice:
         self.segments, self.segment_plus, self.segment_minus = unique_segments(sm, self.rings, self.ext_rings)
         return True
 
+    def segment_strengths(self, gamma: np.ndarray) -> np.ndarray:
+        """Circulation of every unique segment of :attr:`segments` for ring circulations ``gamma``.
+
+        Parameters
+        ----------
+        gamma : ndarray (n_panels,)
+            Ring circulations.
+
+        Returns
+        -------
+        ndarray (m,)
+        """
+        return np.where(self.segment_plus >= 0, gamma[self.segment_plus], 0.0) - \
+            np.where(self.segment_minus >= 0, gamma[self.segment_minus], 0.0)
+
     def velocity(self, gamma: np.ndarray, px: np.ndarray, py: np.ndarray, pz: np.ndarray, core: float,
                  single: bool = False) -> np.ndarray:
         """Velocity induced by the bound rings (and the extension) at field points.

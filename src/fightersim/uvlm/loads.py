@@ -37,7 +37,7 @@ class Loads:
         self.chord_vec = te - le  # leading to trailing edge of every panel (physical frame)
 
     def coefficients(self, dcp: np.ndarray, n_p: np.ndarray, alpha: float, beta: float,
-                     shift: np.ndarray | None = None) -> dict[str, float]:
+                     shift: np.ndarray | None = None, body: tuple | None = None) -> dict[str, float]:
         """Force and moment coefficients of a pressure-jump distribution.
 
         Parameters
@@ -51,6 +51,10 @@ class Loads:
         shift : ndarray (n_panels,), optional
             Moment-arm correction of the unsteady pressure (fraction of the panel chord
             times its pressure part).
+        body : tuple, optional
+            ``(force, moment, cd0)`` of a body (:mod:`fightersim.uvlm.body`): force / (q S)
+            and moment / (q S) in body axes, and a profile-drag coefficient added along the
+            free stream besides ``cd0``.
 
         Returns
         -------
@@ -64,13 +68,18 @@ class Loads:
         if shift is not None:
             # the d(phi)/dt pressure acts at its own centroid, not at the quarter chord
             M += np.cross(self.chord_vec, (shift * m.areas)[:, None] * n_p).sum(axis=0) / m.ref_area
+        cd0 = self.cd0
+        if body is not None:
+            F = F + body[0]
+            M = M + body[1]
+            cd0 += body[2]
         cx, cy, cz = F
         ca, sa, cb, sb = np.cos(alpha), np.sin(alpha), np.cos(beta), np.sin(beta)
-        if self.cd0:
+        if cd0:
             # drag along the free stream: body components of -cd0 * (wind x axis)
-            cx -= self.cd0 * ca * cb
-            cy -= self.cd0 * sb
-            cz -= self.cd0 * sa * cb
+            cx -= cd0 * ca * cb
+            cy -= cd0 * sb
+            cz -= cd0 * sa * cb
         return {
             "CL": -cz * ca + cx * sa,
             "CD": -cx * ca * cb - cy * sb - cz * sa * cb,

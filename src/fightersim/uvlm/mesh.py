@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import MeshError
+from .body import Body
 from .separation import SeparationParams
 
 __all__ = ["Surface", "ControlSurface", "Mesh"]
@@ -118,6 +119,10 @@ class Mesh:
         ``UVLM(mesh, separation=True)`` uses (None: the generic ``SeparationParams()``).
         The separation model's constants depend on the configuration, so the mesh that
         defines the configuration carries them.
+    body : Body, optional
+        A slender fuselage whose loads the solver adds to the lattice's
+        (:mod:`fightersim.uvlm.body`) and whose zero-lift drag build-up
+        (:mod:`fightersim.uvlm.drag_buildup`) it adds as profile drag; None: thin surfaces only.
     """
 
     surfaces: list[Surface]
@@ -130,8 +135,11 @@ class Mesh:
     name: str = "mesh"
     description: str = ""
     separation_params: SeparationParams | None = None
+    body: Body | None = None
 
     def __post_init__(self) -> None:
+        if self.body is not None and not isinstance(self.body, Body):
+            raise MeshError(f"mesh body={self.body!r} is invalid; a fightersim.uvlm.body.Body or None is accepted")
         if self.separation_params is not None and not isinstance(self.separation_params, SeparationParams):
             raise MeshError(f"mesh separation_params={self.separation_params!r} is invalid; a SeparationParams "
                             f"or None is accepted")

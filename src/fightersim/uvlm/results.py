@@ -33,6 +33,9 @@ class Result:
         Solver settings (metadata of the snapshot file).
     wall_time : float
         Wall-clock time of the time loop [s].
+    body_normal_force : ndarray (steps, body segments) or None
+        Normal force (``-z``, body axes) of every segment between two body stations, per
+        dynamic pressure and reference area (the mesh has a body), else None.
     """
 
     t: np.ndarray
@@ -45,6 +48,7 @@ class Result:
     deflections: dict = field(default_factory=dict)
     wall_time: float = 0.0
     n_steps: int = 0
+    body_normal_force: np.ndarray | None = None
 
     @classmethod
     def allocate(cls, solver, times: np.ndarray, samples: dict, store_pressure: bool = True) -> "Result":
@@ -69,10 +73,17 @@ class Result:
             "wake_precision": "float32" if solver.single else "float64", "dt": float(times[1] - times[0]) if n > 1 else 0.0,
             "separation": solver.sep.to_dict() if solver.sep is not None else None,
         }
-        return cls(times.copy(), coeffs, dcp, sep, {k: np.asarray(v).copy() for k, v in samples.items()},
-                   settings, m, defl)
+        if m.body is not None:
+            settings["body"] = {"name": m.body.name, "n_stations": int(m.body.n_stations),
+                                "volume": m.body.volume, "wetted_area": m.body.wetted_area}
+        out = cls(times.copy(), coeffs, dcp, sep, {k: np.asarray(v).copy() for k, v in samples.items()},
+                  settings, m, defl)
+        if m.body is not None:
+            out.body_normal_force = np.full((n, m.body.n_stations - 1), np.nan)
+        return out
 
-    def store(self, k: int, coeffs: dict, dcp: np.ndarray, sep: np.ndarray) -> None:
+    def store(self, k: int, coeffs: dict, dcp: np.ndarray, sep: np.ndarray,
+              body_normal_force: np.ndarray | None = None) -> None:
         """Store step ``k``.
 
         Parameters
@@ -85,12 +96,16 @@ class Result:
             Pressure jumps.
         sep : ndarray (strips,)
             Separation states.
+        body_normal_force : ndarray (body segments,), optional
+            The body's normal force per segment (a mesh with a body).
         """
         for name, v in coeffs.items():
             self.coefficients[name][k] = v
         if self.delta_cp.shape[0]:
             self.delta_cp[k] = dcp
         self.separation[k] = sep
+        if body_normal_force is not None and self.body_normal_force is not None:
+            self.body_normal_force[k] = body_normal_force
         self.n_steps = k + 1
 
     def truncate(self, n: int) -> None:
@@ -106,6 +121,8 @@ class Result:
         if self.delta_cp.shape[0]:
             self.delta_cp = self.delta_cp[:n]
         self.separation = self.separation[:n]
+        if self.body_normal_force is not None:
+            self.body_normal_force = self.body_normal_force[:n]
         self.motion = {k: v[:n] for k, v in self.motion.items()}
         self.deflections = {k: v[:n] for k, v in self.deflections.items()}
         self.n_steps = n

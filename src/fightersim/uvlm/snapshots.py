@@ -15,7 +15,15 @@ dataset carries ``units`` and ``description`` attributes)::
     /delta_cp                (steps, panels)  pressure-jump coefficient
     /separation              (steps, strips)  separation state
     /coefficients/<name>     (steps,)  CL CD CY Cl Cm Cn Cx Cy Cz
+    /body/x, half_width, height, z   (stations,)  a mesh's body (fightersim.uvlm.body)
+    /body/weight             (stations,)  share of each section's apparent mass the body carries
+    /body/x_segment          (segments,)  midpoints of the segments between stations
+    /body_normal_force       (steps, segments)  body segment normal force / (q S), -z
     attrs: settings (JSON), steps_written, complete, wall_time [s]
+
+The ParaView series holds the lattice (``step_*.vtu``, ``series.pvd``) and, for a mesh with a
+body, the body's axis as line cells with the segments' normal force per unit length and
+dynamic pressure (``body_step_*.vtu``, ``body_series.pvd``).
 """
 
 from __future__ import annotations
@@ -40,6 +48,13 @@ _META = {
     "t": ("s", "time"),
     "delta_cp": ("1", "pressure-jump coefficient (lower minus upper surface) / dynamic pressure"),
     "separation": ("1", "separation state per strip (1 attached, 0 separated)"),
+    "body/x": ("length", "body station positions in body axes (x forward)"),
+    "body/half_width": ("length", "body section half-widths"),
+    "body/height": ("length", "body section heights"),
+    "body/z": ("length", "body axis height in body axes (z down)"),
+    "body/weight": ("1", "share of the section's vertical apparent mass the body carries (the rest is the lattice's)"),
+    "body/x_segment": ("length", "midpoints of the segments between body stations"),
+    "body_normal_force": ("1", "normal force (-z) of every body segment / (dynamic pressure * reference area)"),
 }
 _CHANNEL_UNITS = {"speed": "length/s", "p": "rad/s", "q": "rad/s", "r": "rad/s"}
 
@@ -68,6 +83,20 @@ def _open(path: str, mode: str):
         return h5py.File(path, mode)
     except OSError as e:
         raise InputError(f"snapshot path {path!r} cannot be written: {e}; a writable file path is accepted") from None
+
+
+def _write_body(f, mesh) -> None:
+    b = mesh.body
+    if b is None:
+        return
+    from .body import BodyLoads
+
+    g = f.create_group("body")
+    for k in ("x", "half_width", "height", "z"):
+        g.create_dataset(k, data=getattr(b, k))
+    g.create_dataset("weight", data=BodyLoads(b, mesh).weight)
+    g.create_dataset("x_segment", data=0.5 * (b.x[1:] + b.x[:-1]))
+    g.attrs.update(name=b.name, volume=b.volume, wetted_area=b.wetted_area)
 
 
 def _write_mesh(g, mesh) -> None:
@@ -111,6 +140,10 @@ class SnapshotWriter:
         f.create_dataset("t", shape=(0,), maxshape=(n,), dtype="f8")
         f.create_dataset("delta_cp", shape=(0, p), maxshape=(n, p), dtype="f8", chunks=(min(n, 64), p))
         f.create_dataset("separation", shape=(0, res.mesh.n_strips), maxshape=(n, res.mesh.n_strips), dtype="f8")
+        if res.body_normal_force is not None:
+            _write_body(f, res.mesh)
+            nb = res.body_normal_force.shape[1]
+            f.create_dataset("body_normal_force", shape=(0, nb), maxshape=(n, nb), dtype="f8")
         for grp, src in (("coefficients", res.coefficients), ("motion", res.motion), ("deflections", res.deflections)):
             g = f.create_group(grp)
             for k in src:
@@ -132,6 +165,9 @@ class SnapshotWriter:
             f["delta_cp"][a:n] = res.delta_cp[a:n]
         f["separation"].resize((n, res.mesh.n_strips))
         f["separation"][a:n] = res.separation[a:n]
+        if res.body_normal_force is not None:
+            f["body_normal_force"].resize((n, res.body_normal_force.shape[1]))
+            f["body_normal_force"][a:n] = res.body_normal_force[a:n]
         for grp, src in (("coefficients", res.coefficients), ("motion", res.motion), ("deflections", res.deflections)):
             for k, v in src.items():
                 f[grp][k].resize((n,))
@@ -175,6 +211,9 @@ def write_result(path: str, res) -> None:
         f.create_dataset("t", data=res.t)
         f.create_dataset("delta_cp", data=res.delta_cp, chunks=True if res.delta_cp.size else None)
         f.create_dataset("separation", data=res.separation)
+        if res.body_normal_force is not None:
+            _write_body(f, res.mesh)
+            f.create_dataset("body_normal_force", data=res.body_normal_force)
         for grp, src in (("coefficients", res.coefficients), ("motion", res.motion), ("deflections", res.deflections)):
             g = f.create_group(grp)
             for k, v in src.items():
@@ -209,6 +248,9 @@ def read_snapshots(path: str) -> dict:
         out["separation"] = f["separation"][()]
         for grp in ("coefficients", "motion", "deflections", "mesh"):
             out[grp] = {k: f[grp][k][()] for k in f[grp] if not hasattr(f[grp][k], "keys")}
+        if "body" in f:
+            out["body"] = {k: f["body"][k][()] for k in f["body"]}
+            out["body_normal_force"] = f["body_normal_force"][()]
     return out
 
 
@@ -253,9 +295,38 @@ def write_vtu_series(directory: str, res, every: int = 1) -> list[str]:
         files.append(os.path.join(directory, name))
         entries.append(f'    <DataSet timestep="{res.t[k]:.9g}" file="{name}"/>')
     pvd = os.path.join(directory, "series.pvd")
-    with open(pvd, "w") as f:
+    _write_pvd(pvd, entries)
+    files.append(pvd)
+    if res.body_normal_force is not None:
+        files += _write_body_vtu(directory, res, every)
+    return files
+
+
+def _write_pvd(path: str, entries: list[str]) -> None:
+    with open(path, "w") as f:
         f.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
         f.write("\n".join(entries) + "\n  </Collection>\n</VTKFile>\n")
+
+
+def _write_body_vtu(directory: str, res, every: int) -> list[str]:
+    """The body's axis as line cells with the segments' normal force per unit length and q."""
+    import meshio
+
+    b = res.mesh.body
+    pts = np.stack([b.x, np.zeros(b.n_stations), b.z], axis=1)
+    cells = [("line", np.stack([np.arange(b.n_stations - 1), np.arange(1, b.n_stations)], axis=1))]
+    ds = -np.diff(b.x)
+    files, entries = [], []
+    for k in range(0, res.n_steps, int(every)):
+        nf = res.body_normal_force[k] * res.mesh.ref_area
+        cd = {"normal_force": [nf], "normal_force_per_length": [nf / ds]}
+        name = f"body_step_{k:06d}.vtu"
+        meshio.write(os.path.join(directory, name), meshio.Mesh(pts, cells, cell_data=cd,
+                                                                 point_data={"half_width": b.half_width}))
+        files.append(os.path.join(directory, name))
+        entries.append(f'    <DataSet timestep="{res.t[k]:.9g}" file="{name}"/>')
+    pvd = os.path.join(directory, "body_series.pvd")
+    _write_pvd(pvd, entries)
     return files + [pvd]
 
 

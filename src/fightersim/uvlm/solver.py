@@ -32,6 +32,7 @@ import numpy as np
 
 from ..errors import InputError, MeshError, SimulationError
 from ..progress import Progress
+from .body_terms import BodyTerms
 from .controls import check_channels, check_limits, deflected_normals, surface_deflections
 from .frames import body_velocity, stretched_mesh
 from .lattice import BoundLattice
@@ -92,7 +93,9 @@ class UVLM:
     cd0 : float
         Constant profile-drag coefficient added along the free stream (the lattice
         carries no friction or leading-edge suction, so a flat plate's body Cx is 0);
-        default 0.  Not computed: an input, e.g. 0.02 for the F-16 at low alpha.
+        default 0.  A mesh with a body (``mesh.body``) gets its zero-lift drag from the
+        component build-up (:mod:`~fightersim.uvlm.drag_buildup`) at each step's speed on
+        top of this; for other solvers it is an input.
     shed_direction : {"stream", "chord"}
         Path of the newest shed vortex beyond a quarter of the last panel: along the
         relative wind ("stream", the default; re-aimed in :meth:`run` whenever the wind
@@ -104,6 +107,14 @@ class UVLM:
         0.02 / 0.01 / 0.005 s against the steady lattice's 1.582, Cm -0.036 / -0.076 /
         -0.115 against -0.125).
 
+    viscosity : float, optional
+        Dynamic viscosity of the air [mass/(length s)] for the build-up's Reynolds number;
+        default Sutherland's law at the standard troposphere's temperature at ``rho``
+        (slug/(ft s): US units, like the default ``rho``).
+    reynolds_speed : float, optional
+        Flight speed of the build-up in :meth:`steady` when no ``speed`` is given
+        [length/s]; default ``mach`` times the speed of sound at that temperature, or
+        500 ft/s at mach 0.
     Attributes
     ----------
     sep : SeparationParams or None
@@ -118,6 +129,9 @@ class UVLM:
         Pressure jumps and the strips' angles.
     loads : Loads
         Force and moment coefficients.
+    body : BodyTerms or None
+        The mesh's body terms (:mod:`~fightersim.uvlm.body_terms`: slender-body, inlet and
+        crossflow loads, zero-lift drag build-up), None for thin surfaces only.
     gamma : ndarray (n_panels,)
         Ring circulations of the last step.
     sep_state : ndarray (n_strips,)
@@ -143,7 +157,8 @@ class UVLM:
     def __init__(self, mesh: Mesh, wake_rows: int = 30, free_wake: bool = False,
                  separation: bool | SeparationParams = False, mach: float = 0.0, rho: float = 0.0023769,
                  core_radius: float | None = None, max_row_length: float = 2.0, te_fraction: float | None = 0.25,
-                 wake_precision: str = "float64", cd0: float = 0.0, shed_direction: str = "stream"):
+                 wake_precision: str = "float64", cd0: float = 0.0, shed_direction: str = "stream",
+                 viscosity: float | None = None, reynolds_speed: float | None = None):
         if not isinstance(mesh, Mesh):
             raise MeshError(f"mesh must be a fightersim.uvlm.Mesh, got {type(mesh).__name__}")
         if isinstance(wake_rows, bool) or not isinstance(wake_rows, (int, np.integer)) or wake_rows < 1:
@@ -207,6 +222,8 @@ class UVLM:
         self.wake = Wake(self.sm, self.wake_rows, bound_core, self.core, self.single)
         self.pressure = PressureModel(self.sm, mesh, self.beta_pg)
         self.loads = Loads(mesh, self.cd0)
+        self.body = None if mesh.body is None else BodyTerms(mesh, self.sm, self.beta_pg, self.rho, self.mach,
+                                                            viscosity, reynolds_speed)
         self._r_coll = mesh.collocation - mesh.ref_point
         self.reset()
 
@@ -283,6 +300,8 @@ class UVLM:
         self._pending = None  # (body velocity, rates, TE circulation) of the last step, to shed
         self.time = 0.0
         self.step_count = 0
+        if self.body is not None:
+            self.body.reset()
 
     def save_state(self) -> dict:
         """Copy of the solver state (wake, circulation, separation, time)."""
@@ -292,6 +311,7 @@ class UVLM:
         # the chord path kept in place of the wind's (shed_path), so that a restored run
         # does not re-place it every step
         out["shed_fallback"] = copy.deepcopy(self._shed.fallback)
+        out["body"] = None if self.body is None else self.body.state()
         return out
 
     def restore_state(self, state: dict) -> None:
@@ -309,6 +329,8 @@ class UVLM:
         self._shed.fallback = copy.deepcopy(state["shed_fallback"])
         for k in _STATE_KEYS:
             setattr(self, k, copy.deepcopy(state[k]))
+        if self.body is not None:
+            self.body.restore(state.get("body"))
 
     # ------------------------------------------------------------------ controls
     def surface_deflections(self, values: dict[str, float]) -> dict[str, float]:
@@ -419,7 +441,11 @@ class UVLM:
             dcp = blend_loads(dcp, mesh.strip, self.sep_state, aflow, self.sep, mesh.areas)
             shift = shift * self.sep_state[mesh.strip]  # the separated load carries no added mass
         self.alpha_eff_prev = aeff
-        coeffs = self.loads.coefficients(dcp, nrm, alpha, beta, shift)
+        body = None
+        if self.body is not None:
+            a, b, g = self.wake.segments()
+            body = self.body.terms(vb, omega, V, lat, gamma, [(a, b, g)], dt)
+        coeffs = self.loads.coefficients(dcp, nrm, alpha, beta, shift, body)
         self._pending = (vb, omega, gamma[self.sm.te_panels].copy())
         self.time += dt
         self.step_count += 1
@@ -518,7 +544,8 @@ class UVLM:
                     raise SimulationError(f"run went non-finite at step {k} (t={times[k]:g} s): "
                                           f"{', '.join(bad)} non-finite; the {k} finite step(s) before it are "
                                           f"kept{where}")
-                res.store(k, coeffs, dcp, self.sep_state)
+                res.store(k, coeffs, dcp, self.sep_state,
+                          None if self.body is None else self.body.model.normal_force)
                 done = k + 1
                 bar.update(1)
                 if writer is not None and done % flush_every == 0:
@@ -545,7 +572,7 @@ class UVLM:
         return res
 
     # ------------------------------------------------------------------ steady
-    def steady(self, alpha_deg: float, beta_deg: float = 0.0, speed: float = 1.0, p: float = 0.0,
+    def steady(self, alpha_deg: float, beta_deg: float = 0.0, speed: float | None = None, p: float = 0.0,
                q: float = 0.0, r: float = 0.0, wake_length: float | None = None,
                **deflections_deg: float) -> SteadyResult:
         """Steady vortex-lattice solution with a straight wake along the free stream.
@@ -554,8 +581,10 @@ class UVLM:
         ----------
         alpha_deg, beta_deg : float
             Angle of attack and sideslip [deg].
-        speed : float
-            Flight speed [length/s] (coefficients do not depend on it).
+        speed : float, optional
+            Flight speed [length/s]: the lattice's coefficients do not depend on it, a
+            body's zero-lift drag does (Reynolds number); default the solver's
+            ``reynolds_speed`` (1 without a body).
         p, q, r : float
             Body rates [rad/s].
         wake_length : float, optional
@@ -567,6 +596,8 @@ class UVLM:
         -------
         SteadyResult
         """
+        if speed is None:
+            speed = 1.0 if self.body is None else self.body.reynolds_speed
         if self.te_offset is None:
             return solve_steady(self, alpha_deg, beta_deg, speed, p, q, r, wake_length, deflections_deg)
         # the steady lattice has its trailing-edge segments a quarter panel behind the edge,

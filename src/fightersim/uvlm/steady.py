@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .body_terms import ring_segments
 from .controls import deflected_normals, surface_deflections
 from .frames import body_velocity, stretched_direction
 from .influence import ring_influence_matrix, segments_induced_velocity
@@ -116,7 +117,10 @@ def solve_steady(solver: UVLM, alpha_deg: float, beta_deg: float, speed: float, 
     if solver.sep is not None:
         x = static_attachment(aeff, solver.sep)
         dcp = blend_loads(dcp, mesh.strip, x, aflow, solver.sep, mesh.areas)
-    coeffs = solver.loads.coefficients(dcp, nrm, alpha, beta)
+    body = None
+    if solver.body is not None:
+        body = solver.body.terms(vb, omega, speed, lat, gamma, [ring_segments(rings, gamma[sm.te_panels])], None)
+    coeffs = solver.loads.coefficients(dcp, nrm, alpha, beta, None, body)
     cdi = trefftz_drag(rings, gamma[sm.te_panels], L, d, speed, mesh.ref_chord, sm.ref_area, solver.beta_pg)
     cl = coeffs["CL"]
     ar = mesh.ref_span ** 2 / mesh.ref_area

@@ -114,6 +114,25 @@ class Wake:
                                       self._sg[:m], self._sc[:m], u[0], u[1], u[2], self.single)
         return u.T
 
+    def segments(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The wake's unique vortex segments as they are now.
+
+        Returns
+        -------
+        a, b : ndarray (3, m)
+            Segment start and end points (stretched frame), views of internal buffers.
+        g : ndarray (m,)
+            Segment circulations (view).
+        """
+        if not self.n_rows:
+            z = np.zeros((3, 0))
+            return z, z, np.zeros(0)
+        sm = self.sm
+        m = lattice_segments(self.points, self.gamma, sm.wake_point_offset, sm.wake_strip_offset,
+                             sm.wake_n_span, self.n_rows, self.lead_core, self.core, self._sa, self._sb,
+                             self._sg, self._sc)
+        return self._sa[:, :m], self._sb[:, :m], self._sg[:m]
+
     def advance(self, te_points: np.ndarray, vb: np.ndarray, omega: np.ndarray, gamma_te: np.ndarray, dt: float,
                 ref_point: np.ndarray, beta: float,
                 induced: Callable[[np.ndarray], np.ndarray] | None = None) -> None:

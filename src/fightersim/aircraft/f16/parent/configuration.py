@@ -62,6 +62,11 @@ pressure uses contravariant velocity components on such panels (with plain proje
 they carried a spurious nose-up moment, +0.16 /rad of Cm_alpha here); the forebody's own
 share of Cm_alpha is +0.03 /rad.  See ``tests/parent/test_f16.py`` and docs/parent.md.
 
+With ``body=True`` (the default) the mesh carries the F-16 fuselage from the public
+FlightGear model's station table (:mod:`~fightersim.aircraft.f16.parent.body_data`: x scale
+1.050, its wing apex on the lattice's) and the ogive of the forebody is cut off at the LEX
+apex (the body's nose carries it); ``body=False`` is the thin-surface lattice.
+
 The mesh carries the F-16's separation calibration (``Mesh.separation_params`` =
 :data:`~fightersim.aircraft.f16.parent.separation_calibration.F16_SEPARATION`), which
 ``UVLM(mesh, separation=True)`` uses.
@@ -81,6 +86,7 @@ from fightersim.errors import MeshError
 from fightersim.uvlm.geometry import piecewise_cosine_spacing, planform_surface, span_stations
 from fightersim.uvlm.mesh import ControlSurface, Mesh
 
+from .body_data import f16_body
 from .separation_calibration import F16_SEPARATION
 
 __all__ = ["f16_configuration", "F16_GEOMETRY"]
@@ -156,7 +162,8 @@ def _ogive_x(y: float, x_tip: float, length: float, half_width: float) -> float:
     return x_tip - (length - np.sqrt(max(R * R - u * u, 0.0)))
 
 
-def f16_configuration(n_panels: int = 500, lex: bool = True, forebody: bool = True) -> Mesh:
+def f16_configuration(n_panels: int = 500, lex: bool = True, forebody: bool = True, body: bool = True,
+                      body_data=None) -> Mesh:
     """F-16-like wing, LEX, forebody, stabilators and fin with seven control surfaces.
 
     Parameters
@@ -173,6 +180,17 @@ def f16_configuration(n_panels: int = 500, lex: bool = True, forebody: bool = Tr
         to y = 1.0 ft and ends in a blunt leading edge across the centreline: the planform
         before the forebody was added (the spanwise stations inboard of y = 3.4 ft differ
         from that revision's, see the module docstring).
+    body : bool
+        Attach the F-16 fuselage (:func:`~fightersim.aircraft.f16.parent.body_data.f16_body`,
+        from the FlightGear-model station table): its slender-body, inlet and crossflow
+        loads and the zero-lift drag build-up.  The body's nose then carries the forebody's
+        lift, so the flat ogive is cut off: the lattice's fuselage strip starts with a flat
+        front at the LEX apex (x = 13.70 ft).  False: the thin-surface lattice exactly as
+        without the option.
+    body_data : path-like, optional
+        Directory of the station table; default ``$FIGHTERSIM_BODY_DATA``, else
+        ``<repo>/../shared/data/f16_body``.  Without the table ``body=True`` raises
+        :class:`~fightersim.errors.DataError` saying where it looked.
 
     Returns
     -------
@@ -181,7 +199,8 @@ def f16_configuration(n_panels: int = 500, lex: bool = True, forebody: bool = Tr
         at 0.35 c (origin).  Control surfaces: ``lef_left``, ``lef_right``,
         ``flaperon_left``, ``flaperon_right``, ``stab_left``, ``stab_right``, ``rudder``.
         ``separation_params`` is :data:`F16_SEPARATION`, fitted on ``f16_configuration(500)``
-        with the LEX and the forebody; the other sizes and planforms carry the same set.
+        with the LEX and the forebody (thin surfaces); the other sizes, planforms and the
+        body carry the same set.  ``body`` is the fuselage or None.
     """
     if isinstance(n_panels, bool) or not isinstance(n_panels, (int, np.integer)) or n_panels < 120:
         raise MeshError(f"n_panels={n_panels!r} is invalid; an integer >= 120 is accepted")
@@ -209,6 +228,8 @@ def f16_configuration(n_panels: int = 500, lex: bool = True, forebody: bool = Tr
     def x_le(y):
         a = abs(y)
         if forebody and a < a_fb:
+            if body:  # the body's nose carries the forebody: the strip starts at the LEX apex
+                return x_fb_end
             return max(_ogive_x(a, x_nose, l_fb, a_fb), x_le_wing(a))
         if not lex or a >= yj:
             return x_le_wing(a)
@@ -301,7 +322,9 @@ def f16_configuration(n_panels: int = 500, lex: bool = True, forebody: bool = Tr
         "rudder_deg": {"rudder": 1.0},
         "lef_deg": {"lef_left": 1.0, "lef_right": 1.0},
     }
+    fuselage = f16_body(body_data, x_wing_apex=x_apex) if body else None
+    kind = "configuration with the fuselage" if body else "thin-surface configuration"
     return Mesh(surfaces, ref_area=g["S"], ref_span=g["b"], ref_chord=g["cbar"], ref_point=np.zeros(3),
                 control_surfaces=cs, mixer=mixer, name="f16",
-                description=f"F-16-like thin-surface configuration, {nw + nh + nc_v * ns_v} panels",
-                separation_params=F16_SEPARATION)
+                description=f"F-16-like {kind}, {nw + nh + nc_v * ns_v} panels",
+                separation_params=F16_SEPARATION, body=fuselage)
