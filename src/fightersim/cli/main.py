@@ -30,9 +30,12 @@ COMMANDS = {
     "envelope": ("analysis_commands", "trim/linearize/judge over a speed x altitude grid"),
     "compare": ("analysis_commands", "HIFI vs LOFI trims and modes at one condition"),
     "parent": ("parent", "high-fidelity UVLM parent: run scenarios, validate"),
+    "rom": ("rom", "reduced-order models from surface snapshots: build, evaluate"),
+    "vft": ("vft", "virtual flight tests: the parent vs the HIFI tables, Tables 1-6 of the COMSAC paper"),
 }
 #: each command module's registration function
-_REGISTER = {"run": "add_subcommand", "analysis_commands": "add_subcommands", "parent": "add_subcommands"}
+_REGISTER = {"run": "add_subcommand", "analysis_commands": "add_subcommands", "parent": "add_subcommands",
+             "rom": "add_subcommands", "vft": "add_subcommand"}
 
 
 def build_parser(command: str | None = "*") -> argparse.ArgumentParser:

@@ -213,7 +213,11 @@ class System:
                 if "def kernel(" not in c.source:
                     raise InputError(f"component {c.name!r}: source must define 'def kernel(...)'")
                 lines.append(c.source.replace("def kernel(", f"def {a}_py(", 1))
-                lines.append(f"{a} = njit(inline='always')({a}_py)")
+                # numba inlines a call of more than 30 arguments badly (Python compiles it to a
+                # *args call, which numba's inliner refuses): such a kernel is a compiled
+                # function of its own, which LLVM may still inline
+                n_args = 3 + len(c.state_names) + len(c.discrete_states) + len(c.inputs)
+                lines.append(f"{a} = njit(inline='always')({a}_py)" if n_args <= 30 else f"{a} = njit({a}_py)")
             else:
                 mod, _, fn = c.kernel.partition(":")
                 if not fn:
