@@ -3,7 +3,8 @@
 A scenario has six sections, all optional (defaults give the built-in run: the LOFI
 F-16 trimmed at 10,000 ft and 500 ft/s, a 1-deg elevator doublet, 10 s, open loop)::
 
-    aircraft:   {aero: lofi, xcg: 0.35, hifi_data: null, atmosphere: adc, actuators: real, variant: null}
+    aircraft:   {aero: lofi, xcg: 0.35, hifi_data: null, atmosphere: adc, actuators: real, variant: null,
+                 rom: null}            # aero: rom flies the ROM file rom: PATH (fightersim rom build)
     condition:  {vt: 500.0, alt: 10000.0, gamma_deg: 0.0, turn_rate: 0.0, pull_up_rate: 0.0, roll_rate: 0.0}
     inputs:     {elevator_deg: {type: doublet, amplitude: 1.0, start: 1.0, width: 1.0}}
     simulation: {t_final: 10.0, dt: 0.0083333, method: rk4, range_policy: stop}
@@ -51,7 +52,7 @@ __all__ = ["Scenario", "load_scenario", "DEFAULT_SCENARIO", "SIGNAL_TYPES"]
 
 DEFAULT_SCENARIO = {
     "aircraft": {"aero": "lofi", "xcg": 0.35, "hifi_data": None, "atmosphere": "adc", "actuators": "real",
-                 "variant": None},
+                 "variant": None, "rom": None},
     "condition": {"vt": 500.0, "alt": 10000.0, "gamma_deg": 0.0, "turn_rate": 0.0, "pull_up_rate": 0.0,
                   "roll_rate": 0.0},
     "inputs": {"elevator_deg": {"type": "doublet", "amplitude": 1.0, "start": 1.0, "width": 1.0}},
@@ -75,7 +76,7 @@ SIGNAL_TYPES = {
 }
 
 _CHOICES = {
-    ("aircraft", "aero"): ("lofi", "hifi"),
+    ("aircraft", "aero"): ("lofi", "hifi", "rom"),
     ("aircraft", "atmosphere"): ("adc", "ussa76"),
     ("aircraft", "actuators"): ("real", "ideal"),
     ("simulation", "method"): METHODS,
@@ -109,6 +110,8 @@ class Scenario:
     maneuver: dict = field(default_factory=lambda: copy.deepcopy(DEFAULT_SCENARIO["maneuver"]))
     source: str = "<built-in>"
     signals: dict = field(default_factory=dict)
+    #: the ROM's provider once loaded (``aero: rom``)
+    rom_provider: object = field(default=None, repr=False, compare=False)
 
     def build_controller(self, aircraft, trim_point):
         """The controller of the ``controller:`` section (None for ``type: none``).
@@ -135,7 +138,7 @@ class Scenario:
         if c["type"] == "lqi" and c["integrate"] is not None:
             kw["integrate"] = c["integrate"]
         try:
-            lin = linearize(aircraft, trim_point, range_policy=self.simulation["range_policy"])
+            lin = linearize(aircraft, trim_point, range_policy=self.simulation["range_policy"], aero=self.build_aero())
             return getattr(control, c["type"])(lin, **kw)
         except InputError as exc:
             raise ScenarioError(f"{self.source}: controller: {exc}") from None
@@ -159,13 +162,30 @@ class Scenario:
         """The controller's open-loop windows, channel -> (t_start, t_end) s."""
         return {k: tuple(v) for k, v in self.controller["open_loop"].items()}
 
+    def build_aero(self):
+        """The aerodynamics replacing the aircraft's tables (``aero: rom``: the ROM file's provider
+        about the scenario's cg), or None."""
+        a = self.aircraft
+        if a["aero"] != "rom":
+            return None
+        if self.rom_provider is None:  # loaded once per scenario
+            from . import rom
+
+            try:
+                model = rom.load(a["rom"])
+            except (InputError, DataError, OSError) as e:
+                raise ScenarioError(f"{self.source}: aircraft.rom={a['rom']!r}: {e}") from None
+            # the parent's (and so the ROM's) moments are about 0.35 c, the HIFI tables' reference
+            self.rom_provider = model.provider(moment_shift=0.35 - a["xcg"])
+        return self.rom_provider
+
     def build_aircraft(self):
-        """The aircraft the scenario flies."""
+        """The aircraft the scenario flies (``aero: rom``: the LOFI F-16's airframe, mass and engine)."""
         from .aircraft.f16 import F16
 
         a = self.aircraft
         try:
-            f16 = F16(aero=a["aero"], xcg=a["xcg"], hifi_data=a["hifi_data"], atmosphere=a["atmosphere"],
+            f16 = F16(aero="lofi" if a["aero"] == "rom" else a["aero"], xcg=a["xcg"], hifi_data=a["hifi_data"], atmosphere=a["atmosphere"],
                       variant=a["variant"])
         except DataError as e:  # the HIFI tables: say which file and key to fix
             raise ScenarioError(f"{self.source}: aircraft.hifi_data={a['hifi_data']!r}: {e}") from None
@@ -350,6 +370,17 @@ def validate_scenario(raw, source: str = "<dict>", base: Path | None = None) -> 
     hifi_data = merged["aircraft"]["hifi_data"]
     if hifi_data is not None and (not isinstance(hifi_data, str) or not hifi_data):
         raise _err(source, "aircraft.hifi_data", f"{hifi_data!r} must be a folder name (text) or null")
+    rom_path = merged["aircraft"]["rom"]
+    if merged["aircraft"]["aero"] == "rom":
+        if not isinstance(rom_path, str) or not rom_path:
+            raise _err(source, "aircraft.rom", f"{rom_path!r}: aero: rom needs rom: PATH, a ROM file "
+                                               "(fightersim rom build SNAPSHOTS.h5 -o PATH)")
+        full = (base / rom_path).resolve()
+        if not full.is_file():
+            raise _err(source, "aircraft.rom", f"{rom_path!r}: no such file ({full})")
+        merged["aircraft"]["rom"] = str(full)
+    elif rom_path is not None:
+        raise _err(source, "aircraft.rom", f"{rom_path!r} is only used with aero: rom")
     variant = merged["aircraft"]["variant"]
     if variant is not None and (merged["aircraft"]["aero"] != "hifi" or variant not in ("corrected", "nlplant2003")):
         raise _err(source, "aircraft.variant", f"{variant!r} is not accepted: a HIFI build-up (aero: hifi): corrected "

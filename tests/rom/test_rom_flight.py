@@ -145,3 +145,42 @@ def test_bad_models_are_refused_with_the_reason(lofi):
         ROMAero(SimpleNamespace(**dict(vars(model), coefficient_names=("Cx", "Cy", "Cz", "Cl", "CL", "Cn"))))
     with pytest.raises(InputError, match="moment_shift"):
         ROMAero(model, moment_shift=float("nan"))
+
+
+def _saved_rom(f16, tp, path):
+    """The hand-built ROM as a ROM file (a two-panel stand-in surface: the flight reads only the
+    operators, the force model, the normalization and the ranges)."""
+    from fightersim import rom
+
+    m = _linear_rom(f16, tp)
+    model = rom.ROM(modes=np.eye(2), areas=np.ones(2), normals=np.tile([0.0, 0.0, 1.0], (2, 1)),
+                    arms=np.zeros((2, 3)), energy=np.ones(2), O=m.O, terms=m.terms, F=m.F, force_terms=m.force_terms,
+                    coefficient_names=m.coefficient_names, center=m.center, scale=m.scale, ranges=m.ranges, dt=m.dt,
+                    time="discrete", ref=m.ref, info={"mesh_fingerprint": "hand-built"})
+    model.save(str(path))
+    return rom.load(str(path))
+
+
+def test_a_rom_file_flies_from_a_scenario_and_fs_simulate(lofi, tmp_path):
+    import subprocess
+    import sys
+
+    f16, tp = lofi
+    model = _saved_rom(f16, tp, tmp_path / "lin.rom.h5")
+    assert fs.trim(f16, vt=500.0, alt=10000.0, aero=model).u[1] == pytest.approx(tp.u[1], abs=1e-6)
+    th = fs.simulate(f16, tp, t_final=1.0, dt=DT, aero=model)
+    assert th.completed and th.meta["aero"].startswith("ROM (2 modes")
+    card = tmp_path / "rom.yaml"
+    card.write_text("aircraft: {aero: rom, rom: lin.rom.h5}\nsimulation: {t_final: 3.0, dt: 0.01}\n"
+                    f"outputs: {{directory: {tmp_path / 'out'}, csv: true}}\n")
+    r = subprocess.run([sys.executable, "-m", "fightersim.cli.main", "run", str(card), "--no-plots"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "out" / "run.csv").is_file()
+    for text, msg in (("aircraft: {aero: rom}\n", "aircraft.rom: None: aero: rom needs rom: PATH"),
+                      ("aircraft: {aero: rom, rom: nope.rom.h5}\n", "aircraft.rom: 'nope.rom.h5': no such file"),
+                      ("aircraft: {aero: lofi, rom: lin.rom.h5}\n", "is only used with aero: rom")):
+        card.write_text(text)
+        r = subprocess.run([sys.executable, "-m", "fightersim.cli.main", "run", str(card)], capture_output=True,
+                           text=True)
+        assert r.returncode == 2 and msg in r.stderr, r.stderr

@@ -76,8 +76,9 @@ def run_scenario(scenario, output: str | None = None, plots: bool = True) -> dic
         raise ScenarioError(f"{src}: outputs.plots: no channel {missing[0]!r}; channels: {', '.join(known)}")
     out = _check_outputs(scenario, output, plots)
     f16 = scenario.build_aircraft()
+    aero = scenario.build_aero()
     try:
-        tp = trim(f16, **scenario.trim_kwargs())
+        tp = trim(f16, **scenario.trim_kwargs(), aero=aero)
     except TrimError as exc:
         hint = "".join(rate_hint(f"condition.{k}", scenario.condition[k])
                        for k in ("turn_rate", "pull_up_rate"))
@@ -97,7 +98,7 @@ def run_scenario(scenario, output: str | None = None, plots: bool = True) -> dic
         try:
             th = simulate(f16, tp, t_final=sim["t_final"], dt=sim["dt"], inputs=scenario.signals,
                           method=sim["method"], range_policy=sim["range_policy"], controller=controller,
-                          pilot=scenario.build_pilot(), open_loop=scenario.open_loop or None)
+                          pilot=scenario.build_pilot(), open_loop=scenario.open_loop or None, aero=aero)
         except InputError as exc:
             raise ScenarioError(f"{src}: simulation: {exc}") from None
     th.meta["label"] = f16.aero.upper()

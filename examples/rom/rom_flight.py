@@ -1,0 +1,184 @@
+"""The ROM flight simulator: Carlson's section D maneuvers flown on a ROM of the parent.
+
+``python examples/rom/rom_flight.py [--out DIR] [--panels 500] [--scale 0.2]``
+
+1. Trains a discrete-time ROM of the parent (with its fuselage) for Mach 0.8 at sea level: 30 s
+   of ramps and holds at Prandtl-Glauert Mach 0.8, speed 800..1000 ft/s, attached flow (alpha
+   -5..15 deg), the other variables as ``rom_records.py``; weights chosen on a second 10-s seed.
+   The records are cached under ``$FIGHTERSIM_ROM_CACHE`` (default /tmp/fightersim_rom_cache).
+2. Trims the F-16 (LOFI mass, inertia, engine; xcg 0.30 as the paper, the ROM's moments moved there
+   from the parent's 0.35 c reference) on the ROM
+   at Mach 0.8 and sea level, linearizes it there, designs the LQI of ``fs.control.lqi``.
+3. Flies the paper's elevator and rudder doublets (open loop on their channel until the doublet
+   ends, the LQI on the others and then on all), scaled by ``--scale`` so that the flight stays
+   in the ROM's training range (the paper's full doublets pitch to 28 deg alpha, past the attached
+   range, and the eq. 4 ROM does not hold through stall: docs/rom.md), with the ROM compiled in the
+   executive's loop, with the LQI weights of ``examples/carlson_section_d.py``; reports peak alpha and sideslip, thrust against the F-16's maximum, the time
+   back to trim.
+4. Prescribes each flown motion to the parent and compares the ROM's coefficients with the
+   parent's (NRMSE, R^2, % errors: ``fs.metrics.gof``), as the paper's Figures 15 and 17; and
+   times the ROM flight against the parent's run of the same motion.
+
+Prints one JSON line with every figure; writes ``rom_flight_<maneuver>.png``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+import warnings
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from carlson_section_d import design  # noqa: E402  (the section D LQI on the tables, reused as is)
+from rom_records import CACHE, variables  # noqa: E402
+
+import fightersim as fs  # noqa: E402
+from fightersim import parent, rom  # noqa: E402
+
+MACH = 0.8
+VT = 893.0          # ft/s: Mach 0.8 at sea level in the ADC atmosphere (as examples/carlson_section_d.py)
+DT = 0.01           # the ROM's step and the plant step
+T_FINAL = 20.0
+XCG = 0.30          # the paper's section D cg (examples/carlson_section_d.py)
+START = 1.0
+SKIP = 0.5          # the parent's impulsive start
+COEFFS = ("CL", "CD", "CY", "Cn", "Cm", "Cl")
+DOUBLETS = {"elevator": (3.0, -10.0, 0.25, 1.04, "elevator_deg"), "rudder": (14.0, -14.0, 0.25, 0.26, "rudder_deg")}
+
+
+def training_spec():
+    spec = variables((-5.0, 15.0))
+    spec["speed"] = {"range": (800.0, 1000.0), "rate": (20.0, 100.0), "hold": (0.3, 1.5)}
+    return spec
+
+
+def record(name: str, seed: int, duration: float, n_panels: int) -> str:
+    """A parent ramps-and-holds record at Mach 0.8, cached."""
+    path = os.path.join(CACHE, f"mach08_{name}_{n_panels}_{seed}_{duration:g}.h5")
+    if os.path.exists(path):
+        return path
+    os.makedirs(CACHE, exist_ok=True)
+    t, ch = fs.inputs.ramps_and_holds(duration, DT, training_spec(), seed=seed)
+    solver = parent.UVLM(parent.f16_configuration(n_panels), wake_rows=30, separation=True, mach=MACH)
+    solver.run(parent.Motion.from_ramps_and_holds(t, ch), dt=DT, t_final=duration, snapshot_path=path + ".part")
+    os.replace(path + ".part", path)
+    return path
+
+
+def doublet(maneuver: str, k: float):
+    first, second, hold, held, channel = DOUBLETS[maneuver]
+    sig = k * (fs.inputs.pulse(first, start=START, width=hold) + fs.inputs.pulse(second, start=START + hold, width=held))
+    return channel, sig, START + hold + held
+
+
+def back_to_trim(th, tp, t_close: float) -> float:
+    """First time after which alpha, beta and the rates stay within 0.1 deg (deg/s) of trim (s)."""
+    dev = np.max(np.abs(np.column_stack([th["alpha_deg"] - np.degrees(tp.x[1]), th["beta_deg"] - np.degrees(tp.x[2]),
+                                         th["p_deg_s"], th["q_deg_s"], th["r_deg_s"]])), axis=1)
+    out = np.flatnonzero(dev > 0.1)
+    if out.size == 0:
+        return 0.0
+    k = out[-1] + 1
+    return float(th.t[k] - t_close) if k < len(th.t) else float("inf")
+
+
+def motion_of(th):
+    return parent.Motion.from_arrays(th.t, speed=th["vt"], alpha_deg=th["alpha_deg"], beta_deg=th["beta_deg"],
+                                     p=np.radians(th["p_deg_s"]), q=np.radians(th["q_deg_s"]),
+                                     r=np.radians(th["r_deg_s"]), elevator_deg=th["elevator_deg"],
+                                     aileron_deg=th["aileron_deg"], rudder_deg=th["rudder_deg"])
+
+
+def plot(th, ref, pred, path, maneuver):
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(10, 9))
+    axes = fig.subplots(4, 2, sharex=True)
+    for ax, (name, unit) in zip(axes[:, 0], (("alpha_deg", "deg"), ("beta_deg", "deg"), ("q_deg_s", "deg/s"),
+                                             ("elevator_deg" if maneuver == "elevator" else "rudder_deg", "deg"))):
+        ax.plot(th.t, th[name], "k")
+        ax.set_ylabel(f"{name.replace('_deg_s', '').replace('_deg', '')} [{unit}]")
+        ax.grid(True)
+    for ax, c in zip(axes[:, 1], ("CL", "CD", "CY", "Cn")):
+        ax.plot(ref.t, ref.coefficients[c], "k", label="parent (motion prescribed)")
+        ax.plot(pred.t, pred.coefficients[c], "r--", label="ROM")
+        ax.set_ylabel(c)
+        ax.grid(True)
+    axes[0, 1].legend(loc="best", fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    fig.suptitle(f"{maneuver} doublet on the ROM (Mach 0.8, sea level), LQI return; ROM vs parent")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="rom_flight_out")
+    ap.add_argument("--panels", type=int, default=500)
+    ap.add_argument("--scale", type=float, default=0.2, help="doublet amplitudes as a share of the paper's")
+    ap.add_argument("--range-policy", default="stop", choices=("stop", "extrapolate"),
+                    help="a flight leaving the ROM's realized training range stops there (default), or goes on "
+                         "(the ROM then extrapolates, and may diverge)")
+    args = ap.parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+    t0 = time.perf_counter()
+    train, val = record("train", 0, 30.0, args.panels), record("val", 3, 10.0, args.panels)
+    t_records = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    model = rom.build(train, validation=val)
+    t_build = time.perf_counter() - t0
+    f16 = fs.F16(xcg=XCG)
+    f16.ground_altitude_ft = None  # the paper's simulator has no terrain
+    aero = model.provider(moment_shift=0.35 - XCG)  # the parent's moments are about 0.35 c
+    tp = fs.trim(f16, vt=VT, alt=0.0, aero=aero)
+    lin = fs.linearize(f16, tp, aero=aero)
+    ctl = design(f16, lin, "half")  # the weights examples/carlson_section_d.py flies the tables with
+    x_max, u_max = tp.x.copy(), tp.u.copy()
+    x_max[12], u_max[0] = f16.steady_power(1.0), 1.0
+    thrust_max = f16.outputs(x_max, u_max)["thrust_lbf"]  # maximum afterburner at the trim condition
+    out = {"thrust_max_lbf": thrust_max, "rom": {"modes": model.n_modes, "build_s": round(t_build, 2), "records_s": round(t_records, 1),
+                   "heldout_eq7_pct": model.info.get("heldout_error_pct"),
+                   "heldout_pod_floor_pct": float(model.info.get("pod_floor_heldout_pct", float("nan")))},
+           "trim": {"alpha_deg": float(np.degrees(tp.x[1])), "elevator_deg": float(tp.u[1]),
+                    "throttle": float(tp.u[0]), "thrust_lbf": float(tp.thrust_lbf)},
+           "modes": {m.name: [round(m.eigenvalue.real, 4), round(m.eigenvalue.imag, 4)] for m in lin.modes()}}
+    for maneuver in DOUBLETS:
+        channel, sig, t_close = doublet(maneuver, args.scale)
+        fs.simulate(f16, tp, t_final=1.0, dt=DT, aero=aero, controller=ctl)  # compile (cached after)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", fs.SimulationWarning)
+            th = fs.simulate(f16, tp, t_final=T_FINAL, dt=DT, aero=aero, controller=ctl, inputs={channel: sig},
+                             open_loop={channel: (0.0, t_close)}, range_policy=args.range_policy)
+        t0 = time.perf_counter()
+        ref = parent.UVLM(parent.f16_configuration(args.panels), wake_rows=30, separation=True, mach=MACH).run(
+            motion_of(th), dt=DT, t_final=float(th.t[-1]))
+        t_parent = time.perf_counter() - t0
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            pred = model.predict(motion_of(th), dt=DT, t_final=float(th.t[-1]), range_policy="extrapolate")
+        keep = ref.t >= SKIP
+        stats = {c: {k: round(v, 4) for k, v in fs.metrics.gof(ref.coefficients[c][keep],
+                                                                 pred.coefficients[c][:len(ref.t)][keep]).items()}
+                 for c in COEFFS}
+        out[maneuver] = {
+            "status": th.status, "training_alpha_deg": model.ranges["alpha_deg"],
+            "training_beta_deg": model.ranges["beta_deg"], "peak_alpha_deg": float(th["alpha_deg"].max()),
+            "min_alpha_deg": float(th["alpha_deg"].min()), "peak_abs_beta_deg": float(np.abs(th["beta_deg"]).max()),
+            "peak_thrust_lbf": float(th["thrust_lbf"].max()),
+            "back_to_trim_s": back_to_trim(th, tp, t_close), "rom_flight_wall_s": th.meta["wall_time_s"],
+            "rom_real_time_factor": float(th.t[-1] / th.meta["wall_time_s"]), "parent_wall_s": t_parent,
+            "rom_vs_parent_speed": t_parent / th.meta["wall_time_s"], "rom_vs_parent": stats}
+        plot(th, ref, pred, os.path.join(args.out, f"rom_flight_{maneuver}.png"), maneuver)
+    print(json.dumps(out))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
