@@ -13,7 +13,7 @@ the same terms reuses the compiled code.  The layout of ``P[o:]`` (offsets below
 ``CBAR_B``   mean chord over span of the reference geometry
 ``SPAN``     ``b`` and ``CHORD`` ``c`` [ft] for the reduced rates ``p b / 2V`` ...
 ``BLOCKS``   eight flags: the modal-ODE term blocks kept (TERMS order)
-``FBLOCKS``  four flags: the force-model blocks kept (const, eta, a, a_eta)
+``FBLOCKS``  eight flags: the force-model blocks kept, in the same order (const, eta, a, a_eta)
 ``HEAD``     then the centres (m), scales (m), ``O`` transposed (NF x r, row-major), ``F``
              transposed (NFF x 6; F's rows Cx, Cy, Cz, Cl, Cm, Cn, body axes, Stevens & Lewis signs)
 ===========  =========================================================================
@@ -28,12 +28,12 @@ import numpy as np
 from .._numba import njit
 
 __all__ = ["HEAD", "rom_frame", "rom_steady_coefficients", "rom_steady_kernel", "operational", "ode_features",
-           "force_features_into", "steady_modes"]
+           "steady_modes"]
 
 R, M, NF, NFF, DT, SHIFT, CBAR_B, SPAN, CHORD = 0, 1, 2, 3, 4, 5, 6, 7, 8
 BLOCKS = 9  # const, eta, eta_rate, eta2, eta_rate2, a, a2, a_eta
-FBLOCKS = 17  # const, eta, a, a_eta
-HEAD = 21
+FBLOCKS = 17  # the same eight flags for the force model (const, eta, a, a_eta at most)
+HEAD = 25
 _NEWTON_ITERATIONS = 30
 
 
@@ -50,65 +50,42 @@ def operational(P, o, vt, alpha, beta, p, q, r, elevator_deg, aileron_deg, rudde
 
 
 @njit
-def ode_features(P, o, a, eta, eta_rate, f):
-    """The modal-ODE feature vector of :func:`fightersim.rom.features.features` (into ``f``)."""
+def ode_features(P, flags, a, eta, eta_rate, f):
+    """The feature vector of :func:`fightersim.rom.features.features` (into ``f``): the blocks
+    whose flags at ``P[flags:flags + 8]`` are set (TERMS order).  Returns its length."""
     r, m = a.shape[0], eta.shape[0]
     k = 0
-    if P[o + BLOCKS + 0] != 0.0:
+    if P[flags + 0] != 0.0:
         f[k] = 1.0
         k += 1
-    if P[o + BLOCKS + 1] != 0.0:
+    if P[flags + 1] != 0.0:
         for i in range(m):
             f[k] = eta[i]
             k += 1
-    if P[o + BLOCKS + 2] != 0.0:
+    if P[flags + 2] != 0.0:
         for i in range(m):
             f[k] = eta_rate[i]
             k += 1
-    if P[o + BLOCKS + 3] != 0.0:
+    if P[flags + 3] != 0.0:
         for i in range(m):
             for j in range(i, m):
                 f[k] = eta[i] * eta[j]
                 k += 1
-    if P[o + BLOCKS + 4] != 0.0:
+    if P[flags + 4] != 0.0:
         for i in range(m):
             for j in range(i, m):
                 f[k] = eta_rate[i] * eta_rate[j]
                 k += 1
-    if P[o + BLOCKS + 5] != 0.0:
+    if P[flags + 5] != 0.0:
         for i in range(r):
             f[k] = a[i]
             k += 1
-    if P[o + BLOCKS + 6] != 0.0:
+    if P[flags + 6] != 0.0:
         for i in range(r):
             for j in range(i, r):
                 f[k] = a[i] * a[j]
                 k += 1
-    if P[o + BLOCKS + 7] != 0.0:
-        for i in range(r):
-            for j in range(m):
-                f[k] = a[i] * eta[j]
-                k += 1
-    return k
-
-
-@njit
-def force_features_into(P, o, a, eta, f):
-    """The force-model feature vector ``[1, eta, a, a_i eta_j]`` (blocks kept; into ``f``)."""
-    r, m = a.shape[0], eta.shape[0]
-    k = 0
-    if P[o + FBLOCKS + 0] != 0.0:
-        f[k] = 1.0
-        k += 1
-    if P[o + FBLOCKS + 1] != 0.0:
-        for i in range(m):
-            f[k] = eta[i]
-            k += 1
-    if P[o + FBLOCKS + 2] != 0.0:
-        for i in range(r):
-            f[k] = a[i]
-            k += 1
-    if P[o + FBLOCKS + 3] != 0.0:
+    if P[flags + 7] != 0.0:
         for i in range(r):
             for j in range(m):
                 f[k] = a[i] * eta[j]
@@ -120,7 +97,7 @@ def force_features_into(P, o, a, eta, f):
 def _step(P, o, a, eta, eta_rate, f, out):
     """``out = O @ features(a, eta, eta_rate)``."""
     r, m = a.shape[0], eta.shape[0]
-    nf = ode_features(P, o, a, eta, eta_rate, f)
+    nf = ode_features(P, o + BLOCKS, a, eta, eta_rate, f)
     base = o + HEAD + 2 * m
     # O is stored transposed (features x modes): the product is one BLAS gemv, several times
     # faster than loops numba cannot vectorize (a dot product is a chain of dependent
@@ -204,7 +181,7 @@ def _coefficients(P, o, a, eta, cf, c6):
     m = eta.shape[0]
     r = a.shape[0]
     nf = int(P[o + NF])
-    nff = force_features_into(P, o, a, eta, cf)
+    nff = ode_features(P, o + FBLOCKS, a, eta, eta, cf)  # the force blocks take no rates
     base = o + HEAD + 2 * m + r * nf
     c6[:] = np.dot(cf[:nff], P[base:base + nff * 6].reshape((nff, 6)))  # F transposed, as O
     shift = P[o + SHIFT]

@@ -23,7 +23,7 @@ import numpy as np
 from ..aero.provider import AERO_OUTPUTS
 from ..component import Component
 from ..errors import InputError
-from .features import DEFAULT_FORCE_TERMS, FORCE_TERMS, TERMS, feature_blocks
+from .features import DEFAULT_FORCE_TERMS, TERMS, feature_blocks
 from .kernels import HEAD
 
 __all__ = ["ROMAero", "rom_parameters", "FLIGHT_INPUTS"]
@@ -80,7 +80,7 @@ def rom_parameters(model, moment_shift: float = 0.0, cbar_over_b: float | None =
     head[:9] = (r, m, nf, nff, float(model.dt), float(moment_shift),
                 chord / span if cbar_over_b is None else float(cbar_over_b), span, chord)
     head[9:17] = [float(t in model.terms) for t in TERMS]
-    head[17:21] = [float(t in fterms) for t in FORCE_TERMS]
+    head[17:25] = [float(t in fterms) for t in TERMS]
     center, scale = np.asarray(model.center, float), np.asarray(model.scale, float)
     if np.any(scale <= 0) or not np.all(np.isfinite(scale)):
         raise InputError(f"model scales must be positive and finite, got {scale}")
