@@ -1,8 +1,10 @@
 """The frame bookkeeping of the compiled loop: which discrete frames are due, what they hold.
 
-These do not depend on the composition, so they live here, compiled and cached once, rather
-than in the loop template that every generated module carries (numba would type and lower
-them again for each composition; LLVM still inlines them into each loop).
+These do not depend on the composition, so they are written once, here, rather than in the
+loop template that every generated module carries.  They are inlined into each loop
+(``inline="always"``): called across modules they would be real calls with eight array
+arguments, three times a step, which costs the hot loop more than their typing costs the
+compile.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from .._numba import njit
 __all__ = ["set_effective", "due_frames", "count_frames"]
 
 
-@njit
+@njit(inline="always")
 def set_effective(t, held, prev, eff, held_comp, period, t_last, interp):
     """Effective discrete outputs at ``t``: held, or ramped over one frame (``interp``).
 
@@ -43,7 +45,7 @@ def set_effective(t, held, prev, eff, held_comp, period, t_last, interp):
             eff[j] = held[j]
 
 
-@njit
+@njit(inline="always")
 def due_frames(t, eps, k_count, period, due):
     """Mark the compiled components whose next frame is at or before ``t`` (+ ``eps``).
 
@@ -71,7 +73,7 @@ def due_frames(t, eps, k_count, period, due):
     return any_due
 
 
-@njit
+@njit(inline="always")
 def count_frames(due, k_count, period, t_last):
     """Count the frames just run: each by its sample number, so sample times never drift.
 
