@@ -49,47 +49,47 @@ def operational(P, o, vt, alpha, beta, p, q, r, elevator_deg, aileron_deg, rudde
         eta[i] = (g0[i] - P[o + HEAD + i]) / P[o + HEAD + m + i]
 
 
+@njit(inline="always")
+def _put(x, f, k):
+    """``x`` into ``f`` from ``k``; returns the next free index."""
+    for i in range(x.shape[0]):
+        f[k] = x[i]
+        k += 1
+    return k
+
+
+@njit(inline="always")
+def _put_products(x, y, upper, f, k):
+    """``x_i y_j`` into ``f`` from ``k`` (i slow; ``upper``: only ``j >= i``, for x = y)."""
+    for i in range(x.shape[0]):
+        for j in range(i if upper else 0, y.shape[0]):
+            f[k] = x[i] * y[j]
+            k += 1
+    return k
+
+
 @njit
 def ode_features(P, flags, a, eta, eta_rate, f):
     """The feature vector of :func:`fightersim.rom.features.features` (into ``f``): the blocks
     whose flags at ``P[flags:flags + 8]`` are set (TERMS order).  Returns its length."""
-    r, m = a.shape[0], eta.shape[0]
     k = 0
     if P[flags + 0] != 0.0:
         f[k] = 1.0
         k += 1
     if P[flags + 1] != 0.0:
-        for i in range(m):
-            f[k] = eta[i]
-            k += 1
+        k = _put(eta, f, k)
     if P[flags + 2] != 0.0:
-        for i in range(m):
-            f[k] = eta_rate[i]
-            k += 1
+        k = _put(eta_rate, f, k)
     if P[flags + 3] != 0.0:
-        for i in range(m):
-            for j in range(i, m):
-                f[k] = eta[i] * eta[j]
-                k += 1
+        k = _put_products(eta, eta, True, f, k)
     if P[flags + 4] != 0.0:
-        for i in range(m):
-            for j in range(i, m):
-                f[k] = eta_rate[i] * eta_rate[j]
-                k += 1
+        k = _put_products(eta_rate, eta_rate, True, f, k)
     if P[flags + 5] != 0.0:
-        for i in range(r):
-            f[k] = a[i]
-            k += 1
+        k = _put(a, f, k)
     if P[flags + 6] != 0.0:
-        for i in range(r):
-            for j in range(i, r):
-                f[k] = a[i] * a[j]
-                k += 1
+        k = _put_products(a, a, True, f, k)
     if P[flags + 7] != 0.0:
-        for i in range(r):
-            for j in range(m):
-                f[k] = a[i] * eta[j]
-                k += 1
+        k = _put_products(a, eta, False, f, k)
     return k
 
 
