@@ -129,9 +129,12 @@ def test_a_flight_leaving_the_training_range_stops_and_says_why(lofi):
     assert not th.completed
     assert "alpha_deg left the ROM's training range -5..4" in th.status
     assert th["alpha_deg"][-2] <= 4.0 + 1e-9 < th["alpha_deg"][-1] and len(th["t"]) > 20
-    ok = fs.simulate(f16, tp, t_final=3.0, dt=DT, aero=ROMAero(model), range_policy="extrapolate",
-                     inputs={"elevator_deg": fs.inputs.step(-3.0, start=0.2)})
+    with pytest.warns(fs.SimulationWarning, match="alpha_deg left the ROM's training range -5..4 at t = 0.5"):
+        ok = fs.simulate(f16, tp, t_final=3.0, dt=DT, aero=ROMAero(model), range_policy="extrapolate",
+                         inputs={"elevator_deg": fs.inputs.step(-3.0, start=0.2)})
     assert ok.completed and ok["alpha_deg"].max() > 4.0
+    assert ok.meta["extrapolated"] == [f"alpha_deg left the ROM's training range -5..4 at t = {th.t[-1]:.3f} s "
+                                       "(flown on, extrapolated: range_policy='extrapolate')"]
 
 
 def test_bad_models_are_refused_with_the_reason(lofi):

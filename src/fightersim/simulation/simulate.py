@@ -200,8 +200,9 @@ def simulate(aircraft, initial, t_final: float = 10.0, dt: float = 1.0 / 120.0, 
         surfaces) raises an OutOfRangeError and a run stops when alpha or beta leave the
         aero tables' range; ``"extrapolate"`` goes on with the models' edge behaviour (LOFI
         extrapolates, HIFI holds) and ``th.meta["extrapolated"]`` lists what was outside at
-        the start.  With ``aero=`` the tables' bounds do not apply; the engine's and the
-        atmosphere's do.
+        the start and which range the flight then left and when (each also a
+        SimulationWarning).  With ``aero=`` the tables' bounds do not apply; the engine's and
+        the atmosphere's do, and a provider's own (a ROM's training range) replace them.
     rtol, atol : float
         Tolerances of the adaptive method.
     aero : AeroProvider or callable, optional
@@ -310,6 +311,9 @@ def simulate(aircraft, initial, t_final: float = 10.0, dt: float = 1.0 / 120.0, 
     else:
         rec, rows, status, completed = _adaptive(system, x0, ext, t, limits, rtol, atol)
     wall = time.perf_counter() - wall
+    # the flight went on past its models' range: say where
+    flown_past = (_range_exceedances(plant.range_limits, rec[:rows], system, t)
+                  if range_policy == "extrapolate" else [])
     channels_out, units = {}, {}
     for name, unit, signal, scale in plant.channels:
         col = rec[:, system.index[signal]]
@@ -329,7 +333,8 @@ def simulate(aircraft, initial, t_final: float = 10.0, dt: float = 1.0 / 120.0, 
                     units[sig] = system.units[sig]
     meta = {
         "aircraft": repr(aircraft), "t_final": float(t_final), "dt": float(dt), "method": method,
-        "range_policy": range_policy, "extrapolated": list(extrapolated), "x0": x.tolist(), "u0": u.tolist(), "inputs": described,
+        "range_policy": range_policy, "extrapolated": list(extrapolated) + flown_past, "x0": x.tolist(),
+        "u0": u.tolist(), "inputs": described,
         "status": status, "stopped_at": float(t[rows - 1]) if rows else 0.0, "wall_time_s": wall,
         "lef": "commanded" if plant.command("lef_deg") is not None else (
             "scheduled" if any(c.name == "lef_law" for c in system.continuous) else "none"),
@@ -344,6 +349,9 @@ def simulate(aircraft, initial, t_final: float = 10.0, dt: float = 1.0 / 120.0, 
         x13 = [rec[-1, system.index[n]] for n in aircraft.state_names]
         th.snapshot = snapshot_of(system, res, x13, u, float(t[rows - 1]), meta["aircraft"] + (
             f" with {meta['controller']}" if controller is not None else ""))
+    for msg in flown_past:  # a start outside the range was flagged (and asked for) before the flight
+        if not msg.endswith(_AT_START):
+            warnings.warn(msg, SimulationWarning, stacklevel=2)
     if not completed:
         warnings.warn(f"simulation stopped at t = {meta['stopped_at']:.3f} s: {status}; "
                       f"returning the {rows} samples up to the stop", SimulationWarning, stacklevel=2)
@@ -352,6 +360,22 @@ def simulate(aircraft, initial, t_final: float = 10.0, dt: float = 1.0 / 120.0, 
     for w in th.meta["pilot_warnings"]:
         warnings.warn(w, SimulationWarning, stacklevel=2)
     return th
+
+
+_AT_START = "outside it from the start (range_policy='extrapolate')"
+
+
+def _range_exceedances(limits, rec, system: System, t) -> list:
+    """Messages for the range limits a flight flown past them (``range_policy="extrapolate"``) left."""
+    out = []
+    for lim in limits:
+        col = rec[:, system.index[lim.signal]]
+        bad = np.flatnonzero((col < lim.lo) | (col > lim.hi))
+        if bad.size and bad[0] == 0:
+            out.append(f"{lim.message}: {_AT_START}")
+        elif bad.size:
+            out.append(f"{lim.message} at t = {t[bad[0]]:.3f} s (flown on, extrapolated: range_policy='extrapolate')")
+    return out
 
 
 def start_sensors(system: System, x0, ext0) -> None:
